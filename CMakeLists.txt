@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(tdem VERSION 0.1.0 DESCRIPTION "Thermal discrete element method" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TDEM_BUILD_TESTS "Build the test suite" ON)
+option(TDEM_BUILD_BENCH "Build the Google Benchmark kernels" ON)
+option(TDEM_NATIVE "Tune for the build machine (-march=native)" ON)
+
+find_package(OpenMP REQUIRED)
+find_package(fmt REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+add_library(tdem_warnings INTERFACE)
+target_compile_options(tdem_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                               -Wno-sign-conversion)
+if(TDEM_NATIVE)
+    add_compile_options(-march=native)
+endif()
+
+# Sources are found by folder so that adding a file needs no edit here; the folders are the
+# architecture (see ARCHITECTURE.md).
+file(GLOB_RECURSE TDEM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tdem/*.cpp)
+add_library(tdem_lib ${TDEM_SOURCES})
+add_library(tdem::lib ALIAS tdem_lib)
+target_include_directories(tdem_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(tdem_lib PUBLIC OpenMP::OpenMP_CXX fmt::fmt Eigen3::Eigen
+                               PRIVATE tomlplusplus::tomlplusplus tdem_warnings)
+target_compile_definitions(tdem_lib PUBLIC TDEM_VERSION="${PROJECT_VERSION}"
+                                           TDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(tdem ${PROJECT_SOURCE_DIR}/apps/tdem/main.cpp)
+target_link_libraries(tdem PRIVATE tdem::lib CLI11::CLI11 tdem_warnings)
+
+if(TDEM_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+if(TDEM_BUILD_BENCH)
+    find_package(benchmark REQUIRED)
+    add_subdirectory(bench)
+endif()

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <numbers>
+
+namespace tdem {
+
+/// A solid's properties, SI units (SPEC section 2). Defaults are the paper's Table 1 glass-like
+/// particles.
+struct Material {
+    double density = 2500.0;        ///< rho [kg/m^3]
+    double youngs_modulus = 5.0e10; ///< E [Pa]
+    double poisson_ratio = 0.2;     ///< sigma [-]
+    double restitution = 0.865;     ///< e, normal coefficient of restitution [-], (0, 1]
+    double friction = 0.3;          ///< mu, Coulomb sliding friction [-]
+    double conductivity = 205.0;    ///< kappa [W/(m K)]
+    double heat_capacity = 900.0;   ///< c_p, specific heat [J/(kg K)]
+
+    double shearModulus() const noexcept { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
+};
+
+inline double sphereVolume(double radius) noexcept {
+    return 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
+}
+
+/// Rayleigh time t_R = pi R sqrt(rho/G) / (0.1631 sigma + 0.8766): the period of the Rayleigh
+/// surface wave across a particle, the usual upper bound scale for a stable DEM time step.
+double rayleighTime(const Material& material, double radius) noexcept;
+
+} // namespace tdem

@@ -1,0 +1,56 @@
+#include "tdem/core/Particles.hpp"
+
+#include "tdem/core/Error.hpp"
+
+#include <string>
+
+namespace tdem {
+
+std::size_t Particles::add(const Vec3& position_m, double radius_m, std::uint16_t material_index,
+                           double temperature_K) {
+    const std::size_t index = size();
+    forEachArray([&](auto& array) { array.resize(index + 1); });
+    id[index] = static_cast<std::uint32_t>(index);
+    material[index] = material_index;
+    position[index] = position_m;
+    radius[index] = radius_m;
+    temperature[index] = temperature_K;
+    m_local_count = index + 1;
+    return index;
+}
+
+void Particles::setDerived(std::span<const Material> materials) {
+    for (std::size_t i = 0; i < size(); ++i) {
+        if (material[i] >= materials.size()) {
+            throw Error("particle " + std::to_string(id[i]) + " uses material " +
+                        std::to_string(material[i]) + " but only " +
+                        std::to_string(materials.size()) + " are defined");
+        }
+        const Material& m = materials[material[i]];
+        mass[i] = m.density * sphereVolume(radius[i]);
+        inv_mass[i] = 1.0 / mass[i];
+        inv_inertia[i] = 1.0 / (0.4 * mass[i] * radius[i] * radius[i]);
+        heat_capacity[i] = mass[i] * m.heat_capacity;
+    }
+}
+
+void Particles::permute(std::span<const std::uint32_t> order) {
+    forEachArray([&](auto& array) {
+        auto sorted = array;
+        for (std::size_t k = 0; k < order.size(); ++k) {
+            sorted[k] = array[order[k]];
+        }
+        array.swap(sorted);
+    });
+}
+
+double Particles::kineticEnergy() const noexcept {
+    double energy = 0.0;
+    for (std::size_t i = 0; i < m_local_count; ++i) {
+        const double inertia = 1.0 / inv_inertia[i];
+        energy += 0.5 * mass[i] * norm2(velocity[i]) + 0.5 * inertia * norm2(angular_velocity[i]);
+    }
+    return energy;
+}
+
+} // namespace tdem

@@ -1,0 +1,80 @@
+#pragma once
+
+#include "tdem/core/Material.hpp"
+#include "tdem/core/Vec3.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace tdem {
+
+/// All particles, as a structure of arrays in SI units. Local particles come first, ghosts (copies
+/// owned by another MPI rank, none yet) after: hot loops run over [0, localCount()) for updates and
+/// [0, size()) for neighbours, and never assume an index is global (`id` is).
+///
+/// `forEachArray` is the one list of the arrays: resize, permute, checkpoints and VTK output walk
+/// it, so a new field is added here and nowhere else.
+class Particles {
+public:
+    // Identity and state.
+    std::vector<std::uint32_t> id;        ///< global id, stable across sorting and ranks
+    std::vector<std::uint16_t> material;  ///< index into the material table
+    std::vector<Vec3> position;           ///< [m]
+    std::vector<Vec3> velocity;           ///< [m/s]
+    std::vector<Vec3> angular_velocity;   ///< [rad/s]
+    std::vector<double> radius;           ///< [m]
+    std::vector<double> temperature;      ///< [K]
+    std::vector<double> heat_source;      ///< volumetric-free source per particle [W]
+    // Derived from radius and material by setDerived().
+    std::vector<double> mass;             ///< [kg]
+    std::vector<double> inv_mass;         ///< [1/kg]
+    std::vector<double> inv_inertia;      ///< 1 / (2/5 m R^2) [1/(kg m^2)]
+    std::vector<double> heat_capacity;    ///< C = m c_p [J/K]
+    // Per-step accumulators.
+    std::vector<Vec3> force;              ///< [N]
+    std::vector<Vec3> torque;             ///< [N m]
+    std::vector<double> heat_flow;        ///< net heat into the particle [W]
+
+    template <class F>
+    void forEachArray(F&& f) {
+        f(id);
+        f(material);
+        f(position);
+        f(velocity);
+        f(angular_velocity);
+        f(radius);
+        f(temperature);
+        f(heat_source);
+        f(mass);
+        f(inv_mass);
+        f(inv_inertia);
+        f(heat_capacity);
+        f(force);
+        f(torque);
+        f(heat_flow);
+    }
+
+    std::size_t size() const noexcept { return position.size(); }
+    std::size_t localCount() const noexcept { return m_local_count; }
+    bool empty() const noexcept { return position.empty(); }
+
+    /// Appends a local particle at rest; returns its index. Call setDerived() afterwards.
+    std::size_t add(const Vec3& position_m, double radius_m, std::uint16_t material_index = 0,
+                    double temperature_K = 0.0);
+
+    /// Recomputes mass, inertia and heat capacity from radius and material.
+    void setDerived(std::span<const Material> materials);
+
+    /// Reorders all arrays so that new index k holds old particle order[k] (local only).
+    void permute(std::span<const std::uint32_t> order);
+
+    /// Total kinetic energy (translation and rotation) of the local particles [J].
+    double kineticEnergy() const noexcept;
+
+private:
+    std::size_t m_local_count = 0;
+};
+
+} // namespace tdem

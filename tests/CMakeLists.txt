@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per label; every .cpp under the label's folder belongs to it, so a new test file
+# needs no edit here. `ctest -L validation` runs one family.
+function(tdem_add_test_suite label)
+    file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${label}/*.cpp)
+    if(NOT sources)
+        return()
+    endif()
+    set(target tdem_${label}_tests)
+    add_executable(${target} ${sources})
+    target_link_libraries(${target} PRIVATE tdem::lib GTest::gtest_main tdem_warnings)
+    target_compile_definitions(${target} PRIVATE TDEM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                 TDEM_BINARY="$<TARGET_FILE:tdem>")
+    add_dependencies(${target} tdem)
+    gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+tdem_add_test_suite(unit)
+tdem_add_test_suite(validation)
+tdem_add_test_suite(regression)
