@@ -1,0 +1,42 @@
+#pragma once
+
+#include "tdem/core/Material.hpp"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace tdem {
+
+/// Constants of one material pair, mixed once at set-up (SPEC section 3).
+struct ContactParameters {
+    double effective_modulus = 0.0;       ///< E*: 1/E* = (1-s_i^2)/E_i + (1-s_j^2)/E_j [Pa]
+    double effective_shear_modulus = 0.0; ///< G*: 1/G* = 2(2-s_i)(1+s_i)/E_i + ... [Pa]
+    double damping_ratio = 0.0; ///< alpha = -sqrt(5) ln e / sqrt(pi^2 + ln^2 e) (Eq. 29) [-]
+    double friction = 0.0;      ///< mu; the smaller of the two materials' [-]
+};
+
+/// Restitution e in (0, 1] -> the paper's damping factor alpha (Eq. 29); 0 for e = 1.
+double dampingRatio(double restitution) noexcept;
+
+/// Mixes two materials. Restitution of a pair is the smaller one's, as is friction (a glass bead
+/// on a rubber wall damps like rubber).
+ContactParameters mixMaterials(const Material& a, const Material& b) noexcept;
+
+/// All material pairs, indexed by (type i, type j); symmetric.
+class ContactTable {
+public:
+    ContactTable() = default;
+    explicit ContactTable(std::span<const Material> materials);
+
+    const ContactParameters& operator()(std::uint16_t a, std::uint16_t b) const noexcept {
+        return m_pairs[static_cast<std::size_t>(a) * m_types + b];
+    }
+    std::size_t types() const noexcept { return m_types; }
+
+private:
+    std::size_t m_types = 0;
+    std::vector<ContactParameters> m_pairs;
+};
+
+} // namespace tdem

@@ -1,0 +1,90 @@
+#pragma once
+
+#include "tdem/contact/ContactParameters.hpp"
+#include "tdem/core/Vec3.hpp"
+
+#include <cmath>
+
+namespace tdem {
+
+/// Hertz-Mindlin contact with the paper's damping (Kiani-Oshtorjani & Jalali 2019, Eqs. 22-33;
+/// doi:10.1016/j.ijheatmasstransfer.2019.118753), as SPEC section 3 fixes it:
+///
+///   F_n = K_n d^(3/2) - eta_n v_n >= 0,     K_n = 4/3 E* sqrt(R*)
+///   eta_n = alpha sqrt(m* K_n) d^(1/4)      (Eq. 28; equals 2 sqrt(5/6) |beta| sqrt(S_n m*))
+///   F_t = -K_t xi - eta_t v_t, |F_t| <= mu F_n,   K_t = 8 G* sqrt(R* d)
+///   eta_t = alpha sqrt(2/3 m* K_t)
+///
+/// d is the overlap, v_n and v_t the normal and tangential parts of the contact-point velocity of
+/// i relative to j, xi the tangential displacement history. eta_t is the Mindlin-consistent
+/// dashpot (the same form as eta_n, written with the tangential tangent stiffness K_t instead of
+/// S_n = 3/2 K_n sqrt(d)), as LIGGGHTS and EDEM use; the paper's eta_t = eta_n is not used
+/// because it over-damps the tangential mode by sqrt(S_n/K_t) ~ 1.2 and breaks the comparison
+/// with the peer codes. When sliding, the spring is reset so that spring plus dashpot equals the
+/// Coulomb limit (the LIGGGHTS convention), so re-sticking starts from a consistent state.
+///
+/// A wall is the limit R_j, m_j -> infinity: pass R* = R_i, m* = m_i.
+struct ContactKinematics {
+    Vec3 normal;            ///< unit, from j towards i
+    double overlap;         ///< d > 0 [m]
+    Vec3 relative_velocity; ///< of i relative to j at the contact point [m/s]
+    double effective_radius;
+    double effective_mass;
+};
+
+struct ContactForce {
+    Vec3 force;          ///< on i (j feels -force) [N]
+    Vec3 tangential;     ///< tangential part of force, for the torques [N]
+    double normal_force; ///< F_n >= 0 [N]
+};
+
+/// Contact-point velocity of i relative to j: v_i - v_j - (R_i w_i + R_j w_j) x n, n from j to i.
+inline Vec3 contactVelocity(const Vec3& v_i, const Vec3& v_j, const Vec3& w_i, const Vec3& w_j,
+                            double r_i, double r_j, const Vec3& n) noexcept {
+    return v_i - v_j - cross(w_i * r_i + w_j * r_j, n);
+}
+
+/// Evaluates the contact and advances its tangential history by dt. Pure apart from `history`.
+inline ContactForce hertzMindlin(const ContactParameters& p, const ContactKinematics& k, double dt,
+                                 Vec3& history) noexcept {
+    const Vec3& n = k.normal;
+    const double sqrt_rd = std::sqrt(k.effective_radius * k.overlap);
+    const double kn = 4.0 / 3.0 * p.effective_modulus * std::sqrt(k.effective_radius);
+    const double vn = dot(k.relative_velocity, n);
+    const double eta_n = p.damping_ratio * std::sqrt(k.effective_mass * kn * std::sqrt(k.overlap));
+    const double fn = std::max(0.0, kn * k.overlap * std::sqrt(k.overlap) - eta_n * vn);
+
+    // Keep the history in the current tangent plane with its length (rigid rotation of the
+    // contact), then add this step's tangential slip.
+    const double old_length2 = norm2(history);
+    if (old_length2 > 0.0) {
+        history -= n * dot(history, n);
+        const double new_length2 = norm2(history);
+        if (new_length2 > 0.0) {
+            history *= std::sqrt(old_length2 / new_length2);
+        }
+    }
+    const Vec3 vt = k.relative_velocity - n * vn;
+    history += vt * dt;
+
+    const double kt = 8.0 * p.effective_shear_modulus * sqrt_rd;
+    const double eta_t = p.damping_ratio * std::sqrt(2.0 / 3.0 * k.effective_mass * kt);
+    Vec3 ft = -(history * kt) - vt * eta_t;
+    const double ft_max = p.friction * fn;
+    const double ft_length2 = norm2(ft);
+    if (ft_length2 > ft_max * ft_max) {
+        ft *= ft_max / std::sqrt(ft_length2);
+        history = -(ft + vt * eta_t) / kt;
+    }
+    return {n * fn + ft, ft, fn};
+}
+
+/// Elastic energy stored in a contact: 2/5 K_n d^(5/2) + 1/2 K_t |xi|^2 [J]. For energy checks.
+inline double contactElasticEnergy(const ContactParameters& p, double overlap,
+                                   double effective_radius, const Vec3& history) noexcept {
+    const double kn = 4.0 / 3.0 * p.effective_modulus * std::sqrt(effective_radius);
+    const double kt = 8.0 * p.effective_shear_modulus * std::sqrt(effective_radius * overlap);
+    return 0.4 * kn * overlap * overlap * std::sqrt(overlap) + 0.5 * kt * norm2(history);
+}
+
+} // namespace tdem

@@ -1,0 +1,164 @@
+#include "tdem/neighbor/NeighborList.hpp"
+
+#include "tdem/core/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tdem {
+namespace {
+
+Vec3 wallAnchor(const Wall& wall) noexcept {
+    if (const auto* plane = std::get_if<PlaneWall>(&wall.shape)) {
+        return plane->point;
+    }
+    return {};
+}
+
+} // namespace
+
+void NeighborList::build(const Particles& particles, const Walls& walls_in, double skin) {
+    if (!(skin > 0.0)) {
+        throw Error("neighbour list: the skin must be positive");
+    }
+    m_skin = skin;
+    buildPairs(particles);
+    buildIncoming(particles.size());
+    buildWalls(particles, walls_in);
+    m_reference_positions = particles.position;
+    m_reference_wall_points.resize(walls_in.size());
+    for (std::size_t w = 0; w < walls_in.size(); ++w) {
+        m_reference_wall_points[w] = wallAnchor(walls_in.walls[w]);
+    }
+    ++m_builds;
+}
+
+bool NeighborList::needsRebuild(const Particles& particles, const Walls& walls_in) const noexcept {
+    const std::size_t n = particles.size();
+    if (m_reference_positions.size() != n || m_reference_wall_points.size() != walls_in.size()) {
+        return true;
+    }
+    double max_move2 = 0.0;
+#pragma omp parallel for reduction(max : max_move2) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        max_move2 = std::max(max_move2, norm2(particles.position[i] - m_reference_positions[i]));
+    }
+    const double max_move = std::sqrt(max_move2);
+    if (2.0 * max_move > m_skin) {
+        return true;
+    }
+    for (std::size_t w = 0; w < walls_in.size(); ++w) {
+        const double wall_move = norm(wallAnchor(walls_in.walls[w]) - m_reference_wall_points[w]);
+        if (max_move + wall_move > m_skin) {
+            return true;
+        }
+    }
+    return false;
+}
+
+void NeighborList::buildPairs(const Particles& particles) {
+    const std::size_t n = particles.size();
+    m_old_row_start.swap(row_start);
+    m_old_neighbor.swap(neighbor);
+    m_old_history.swap(history);
+    const bool has_old = m_old_row_start.size() == n + 1;
+
+    double max_radius = 0.0;
+    for (const double r : particles.radius) {
+        max_radius = std::max(max_radius, r);
+    }
+    m_grid.build(particles.position, 2.0 * max_radius + m_skin);
+
+    const auto& x = particles.position;
+    const auto& radius = particles.radius;
+    const double skin = m_skin;
+    auto is_neighbor = [&](std::uint32_t i, std::uint32_t j) {
+        const double cutoff = radius[i] + radius[j] + skin;
+        return j > i && norm2(x[i] - x[j]) < cutoff * cutoff;
+    };
+
+    row_start.assign(n + 1, 0);
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+        std::uint32_t count = 0;
+        m_grid.forEachCandidate(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
+            count += is_neighbor(static_cast<std::uint32_t>(i), j) ? 1 : 0;
+        });
+        row_start[i + 1] = count;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        row_start[i + 1] += row_start[i];
+    }
+    neighbor.resize(row_start[n]);
+    history.assign(row_start[n], Vec3{});
+
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto ui = static_cast<std::uint32_t>(i);
+        std::uint32_t k = row_start[i];
+        m_grid.forEachCandidate(ui, [&](std::uint32_t j) {
+            if (is_neighbor(ui, j)) {
+                neighbor[k++] = j;
+            }
+        });
+        std::sort(neighbor.begin() + row_start[i], neighbor.begin() + row_start[i + 1]);
+        if (!has_old) {
+            continue;
+        }
+        // Both rows are ascending in j: merge to carry the history of pairs still listed.
+        std::uint32_t old_k = m_old_row_start[i];
+        const std::uint32_t old_end = m_old_row_start[i + 1];
+        for (std::uint32_t e = row_start[i]; e < row_start[i + 1] && old_k < old_end; ++e) {
+            while (old_k < old_end && m_old_neighbor[old_k] < neighbor[e]) {
+                ++old_k;
+            }
+            if (old_k < old_end && m_old_neighbor[old_k] == neighbor[e]) {
+                history[e] = m_old_history[old_k];
+            }
+        }
+    }
+}
+
+void NeighborList::buildIncoming(std::size_t n) {
+    incoming_start.assign(n + 1, 0);
+    for (const std::uint32_t j : neighbor) {
+        ++incoming_start[j + 1];
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        incoming_start[i + 1] += incoming_start[i];
+    }
+    incoming_entry.resize(neighbor.size());
+    std::vector<std::uint32_t> fill(incoming_start.begin(), incoming_start.end() - 1);
+    // Walking entries in ascending order leaves each particle's incoming list ascending.
+    for (std::uint32_t e = 0; e < neighbor.size(); ++e) {
+        incoming_entry[fill[neighbor[e]]++] = e;
+    }
+}
+
+void NeighborList::buildWalls(const Particles& particles, const Walls& walls_in) {
+    walls.resize(walls_in.size());
+    const std::size_t n = particles.size();
+    for (std::size_t w = 0; w < walls_in.size(); ++w) {
+        WallEntries& entries = walls[w];
+        std::vector<std::uint32_t> old_particle;
+        std::vector<Vec3> old_history;
+        old_particle.swap(entries.particle);
+        old_history.swap(entries.history);
+        std::size_t old_k = 0;
+        for (std::uint32_t p = 0; p < n; ++p) {
+            const WallContactGeometry g =
+                walls_in.walls[w].contact(particles.position[p], particles.radius[p]);
+            if (g.overlap <= -m_skin) {
+                continue;
+            }
+            while (old_k < old_particle.size() && old_particle[old_k] < p) {
+                ++old_k;
+            }
+            const bool carried = old_k < old_particle.size() && old_particle[old_k] == p;
+            entries.particle.push_back(p);
+            entries.history.push_back(carried ? old_history[old_k] : Vec3{});
+        }
+    }
+}
+
+} // namespace tdem

@@ -1,0 +1,62 @@
+#pragma once
+
+#include "tdem/core/Particles.hpp"
+#include "tdem/core/Vec3.hpp"
+#include "tdem/geometry/Wall.hpp"
+#include "tdem/neighbor/CellGrid.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace tdem {
+
+/// Verlet half list with a skin, plus per-wall candidate lists, each entry carrying its contact's
+/// tangential history.
+///
+/// Pairs: row i holds the j > i with |x_i - x_j| < R_i + R_j + skin, ascending (CSR:
+/// entries row_start[i] .. row_start[i+1]). `incoming_*` is the transpose (for each particle, the
+/// entries where it is j, ascending), so forces can be gathered per particle in a fixed order:
+/// the result does not depend on the thread count. Walls: per wall, the particles whose surface is
+/// within `skin` of it, ascending.
+///
+/// The list stays valid while no particle has moved more than skin/2 and no particle plus wall
+/// displacement exceeds the skin (needsRebuild()); rebuilding carries the history of every pair
+/// that is still listed, so contacts survive rebuilds.
+class NeighborList {
+public:
+    struct WallEntries {
+        std::vector<std::uint32_t> particle;
+        std::vector<Vec3> history;
+    };
+
+    std::vector<std::uint32_t> row_start;
+    std::vector<std::uint32_t> neighbor;
+    std::vector<Vec3> history;
+    std::vector<std::uint32_t> incoming_start;
+    std::vector<std::uint32_t> incoming_entry;
+    std::vector<WallEntries> walls;
+
+    void build(const Particles& particles, const Walls& walls_in, double skin);
+    bool needsRebuild(const Particles& particles, const Walls& walls_in) const noexcept;
+
+    std::size_t pairEntries() const noexcept { return neighbor.size(); }
+    std::size_t builds() const noexcept { return m_builds; }
+    double skin() const noexcept { return m_skin; }
+
+private:
+    void buildPairs(const Particles& particles);
+    void buildIncoming(std::size_t n);
+    void buildWalls(const Particles& particles, const Walls& walls_in);
+
+    double m_skin = 0.0;
+    std::size_t m_builds = 0;
+    CellGrid m_grid;
+    std::vector<Vec3> m_reference_positions;
+    std::vector<Vec3> m_reference_wall_points;
+    // Previous lists, kept to carry history across a rebuild without reallocating each time.
+    std::vector<std::uint32_t> m_old_row_start;
+    std::vector<std::uint32_t> m_old_neighbor;
+    std::vector<Vec3> m_old_history;
+};
+
+} // namespace tdem

@@ -1,0 +1,251 @@
+#include "tdem/solver/DemSolver.hpp"
+
+#include "tdem/contact/HertzMindlin.hpp"
+#include "tdem/core/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace tdem {
+
+double rayleighTime(const Particles& particles, std::span<const Material> materials) {
+    double t = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        t = std::min(t, rayleighTime(materials[particles.material[i]], particles.radius[i]));
+    }
+    return t;
+}
+
+DemSolver::DemSolver(Particles& particles, Walls& walls, std::vector<Material> materials,
+                     DemSettings settings)
+    : m_particles(particles), m_walls(walls), m_materials(std::move(materials)),
+      m_table(m_materials), m_settings(settings) {
+    if (!(m_settings.dt > 0.0) || !std::isfinite(m_settings.dt)) {
+        throw Error("DEM: the time step must be positive and finite");
+    }
+    for (const Wall& wall : m_walls.walls) {
+        if (wall.material >= m_materials.size()) {
+            throw Error("DEM: wall '" + wall.name + "' uses an undefined material");
+        }
+    }
+    m_particles.setDerived(m_materials);
+    if (m_settings.skin <= 0.0) {
+        const auto smallest = std::min_element(particles.radius.begin(), particles.radius.end());
+        m_settings.skin = smallest == particles.radius.end() ? 1e-3 : 0.2 * *smallest;
+    }
+    refresh();
+}
+
+void DemSolver::refresh() {
+    m_neighbors.build(m_particles, m_walls, m_settings.skin);
+    computeForces();
+}
+
+void DemSolver::step() {
+    const double dt = m_settings.dt;
+    kick(0.5 * dt);
+    const std::size_t n = m_particles.localCount();
+    auto& x = m_particles.position;
+    const auto& v = m_particles.velocity;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        x[i] += v[i] * dt;
+    }
+    m_walls.move(dt);
+    m_time += dt;
+    ++m_steps;
+    if (m_neighbors.needsRebuild(m_particles, m_walls)) {
+        m_neighbors.build(m_particles, m_walls, m_settings.skin);
+    }
+    computeForces();
+    kick(0.5 * dt);
+}
+
+void DemSolver::kick(double half_dt) noexcept {
+    const std::size_t n = m_particles.localCount();
+    auto& v = m_particles.velocity;
+    auto& w = m_particles.angular_velocity;
+    const auto& f = m_particles.force;
+    const auto& t = m_particles.torque;
+    const auto& inv_m = m_particles.inv_mass;
+    const auto& inv_i = m_particles.inv_inertia;
+    const Vec3 g = m_settings.gravity;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        v[i] += (f[i] * inv_m[i] + g) * half_dt;
+        w[i] += t[i] * (inv_i[i] * half_dt);
+    }
+}
+
+void DemSolver::computeForces() {
+    Particles& p = m_particles;
+    NeighborList& list = m_neighbors;
+    const std::size_t n = p.size();
+    const double dt = m_settings.dt;
+    m_entry_force.resize(list.pairEntries());
+    m_entry_torque_axis.resize(list.pairEntries());
+
+#pragma omp parallel for schedule(dynamic, 128)
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3 xi = p.position[i];
+        const double ri = p.radius[i];
+        for (std::uint32_t e = list.row_start[i]; e < list.row_start[i + 1]; ++e) {
+            const std::uint32_t j = list.neighbor[e];
+            const Vec3 d = xi - p.position[j];
+            const double distance2 = norm2(d);
+            const double rj = p.radius[j];
+            const double reach = ri + rj;
+            if (distance2 >= reach * reach) {
+                list.history[e] = Vec3{};
+                m_entry_force[e] = Vec3{};
+                m_entry_torque_axis[e] = Vec3{};
+                continue;
+            }
+            const double distance = std::sqrt(distance2);
+            const Vec3 normal = d / distance;
+            const ContactKinematics k{
+                normal, reach - distance,
+                contactVelocity(p.velocity[i], p.velocity[j], p.angular_velocity[i],
+                                p.angular_velocity[j], ri, rj, normal),
+                ri * rj / reach, p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j])};
+            const ContactForce c =
+                hertzMindlin(m_table(p.material[i], p.material[j]), k, dt, list.history[e]);
+            m_entry_force[e] = c.force;
+            m_entry_torque_axis[e] = cross(normal, c.tangential);
+        }
+    }
+
+    // Gather in a fixed order per particle: own row, then incoming entries, both ascending.
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        Vec3 force;
+        Vec3 axis;
+        for (std::uint32_t e = list.row_start[i]; e < list.row_start[i + 1]; ++e) {
+            force += m_entry_force[e];
+            axis += m_entry_torque_axis[e];
+        }
+        for (std::uint32_t k = list.incoming_start[i]; k < list.incoming_start[i + 1]; ++k) {
+            const std::uint32_t e = list.incoming_entry[k];
+            force -= m_entry_force[e];
+            axis += m_entry_torque_axis[e];
+        }
+        p.force[i] = force;
+        p.torque[i] = axis * (-p.radius[i]);
+    }
+
+    for (std::size_t w = 0; w < m_walls.size(); ++w) {
+        Wall& wall = m_walls.walls[w];
+        NeighborList::WallEntries& entries = list.walls[w];
+        const std::size_t count = entries.particle.size();
+        m_wall_entry_force.resize(count);
+        // A particle appears at most once per wall, so the update of p.force is race-free.
+#pragma omp parallel for schedule(static)
+        for (std::size_t k = 0; k < count; ++k) {
+            const std::uint32_t i = entries.particle[k];
+            const WallContactGeometry g = wall.contact(p.position[i], p.radius[i]);
+            if (g.overlap <= 0.0) {
+                entries.history[k] = Vec3{};
+                m_wall_entry_force[k] = Vec3{};
+                continue;
+            }
+            const double ri = p.radius[i];
+            const ContactKinematics kin{
+                g.normal, g.overlap,
+                contactVelocity(p.velocity[i], g.contact_velocity, p.angular_velocity[i], Vec3{},
+                                ri, 0.0, g.normal),
+                ri, p.mass[i]};
+            const ContactForce c =
+                hertzMindlin(m_table(p.material[i], wall.material), kin, dt, entries.history[k]);
+            p.force[i] += c.force;
+            p.torque[i] -= cross(g.normal, c.tangential) * ri;
+            m_wall_entry_force[k] = c.force;
+        }
+        Vec3 wall_force;
+        for (std::size_t k = 0; k < count; ++k) {
+            wall_force -= m_wall_entry_force[k];
+        }
+        wall.force = wall_force;
+    }
+}
+
+void DemSolver::contacts(PairContacts& pairs, WallContacts& wall_contacts) const {
+    pairs.clear();
+    wall_contacts.clear();
+    const Particles& p = m_particles;
+    const NeighborList& list = m_neighbors;
+    for (std::uint32_t i = 0; i + 1 < list.row_start.size(); ++i) {
+        for (std::uint32_t e = list.row_start[i]; e < list.row_start[i + 1]; ++e) {
+            const std::uint32_t j = list.neighbor[e];
+            const Vec3 d = p.position[i] - p.position[j];
+            const double distance = norm(d);
+            const double overlap = p.radius[i] + p.radius[j] - distance;
+            if (overlap > 0.0) {
+                pairs.push(i, j, overlap, d / distance);
+            }
+        }
+    }
+    for (std::size_t w = 0; w < m_walls.size(); ++w) {
+        for (const std::uint32_t i : list.walls[w].particle) {
+            const WallContactGeometry g = m_walls.walls[w].contact(p.position[i], p.radius[i]);
+            if (g.overlap > 0.0) {
+                wall_contacts.push(i, static_cast<std::uint16_t>(w), g.overlap, g.normal);
+            }
+        }
+    }
+}
+
+double DemSolver::elasticEnergy() const {
+    const Particles& p = m_particles;
+    const NeighborList& list = m_neighbors;
+    double energy = 0.0;
+    for (std::uint32_t i = 0; i + 1 < list.row_start.size(); ++i) {
+        for (std::uint32_t e = list.row_start[i]; e < list.row_start[i + 1]; ++e) {
+            const std::uint32_t j = list.neighbor[e];
+            const double overlap = p.radius[i] + p.radius[j] - norm(p.position[i] - p.position[j]);
+            if (overlap > 0.0) {
+                const double r_eff = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
+                energy += contactElasticEnergy(m_table(p.material[i], p.material[j]), overlap, r_eff,
+                                               list.history[e]);
+            }
+        }
+    }
+    for (std::size_t w = 0; w < m_walls.size(); ++w) {
+        const NeighborList::WallEntries& entries = list.walls[w];
+        for (std::size_t k = 0; k < entries.particle.size(); ++k) {
+            const std::uint32_t i = entries.particle[k];
+            const WallContactGeometry g = m_walls.walls[w].contact(p.position[i], p.radius[i]);
+            if (g.overlap > 0.0) {
+                energy += contactElasticEnergy(m_table(p.material[i], m_walls.walls[w].material),
+                                               g.overlap, p.radius[i], entries.history[k]);
+            }
+        }
+    }
+    return energy;
+}
+
+double DemSolver::gravitationalEnergy() const noexcept {
+    double energy = 0.0;
+    for (std::size_t i = 0; i < m_particles.localCount(); ++i) {
+        energy -= m_particles.mass[i] * dot(m_settings.gravity, m_particles.position[i]);
+    }
+    return energy;
+}
+
+double DemSolver::maxRelativeOverlap() const {
+    PairContacts pairs;
+    WallContacts walls;
+    contacts(pairs, walls);
+    double ratio = 0.0;
+    for (std::size_t c = 0; c < pairs.size(); ++c) {
+        const double r = std::min(m_particles.radius[pairs.i[c]], m_particles.radius[pairs.j[c]]);
+        ratio = std::max(ratio, pairs.overlap[c] / r);
+    }
+    for (std::size_t c = 0; c < walls.size(); ++c) {
+        ratio = std::max(ratio, walls.overlap[c] / m_particles.radius[walls.particle[c]]);
+    }
+    return ratio;
+}
+
+} // namespace tdem

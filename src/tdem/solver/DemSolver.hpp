@@ -1,0 +1,88 @@
+#pragma once
+
+#include "tdem/contact/ContactGeometry.hpp"
+#include "tdem/contact/ContactParameters.hpp"
+#include "tdem/core/Material.hpp"
+#include "tdem/core/Particles.hpp"
+#include "tdem/geometry/Wall.hpp"
+#include "tdem/neighbor/NeighborList.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace tdem {
+
+struct DemSettings {
+    Vec3 gravity{0.0, 0.0, -9.81}; ///< [m/s^2]
+    double dt = 0.0;               ///< time step [s]; see rayleighTimeStep()
+    /// Verlet skin [m]; 0 picks 0.1 of the smallest diameter (rebuilds every ~skin/(2 v dt)
+    /// steps, rare in a dense bed, while the list stays short).
+    double skin = 0.0;
+};
+
+/// The Rayleigh time of the smallest, fastest particle: min over particles of t_R(R, material).
+double rayleighTime(const Particles& particles, std::span<const Material> materials);
+
+/// Hertz-Mindlin DEM of spheres with walls, integrated by velocity Verlet (SPEC section 3).
+///
+/// One step, top to bottom:
+///   1. v += dt/2 a, w += dt/2 alpha           (half kick with the forces of the last step)
+///   2. x += dt v; walls move; t += dt          (drift)
+///   3. rebuild the neighbour list if a particle moved more than skin/2 (history carried)
+///   4. forces: each listed pair's Hertz-Mindlin force into a per-entry array (parallel), then
+///      per particle the sum over its entries in a fixed order (parallel, thread-count
+///      independent), then walls one by one, then gravity
+///   5. v += dt/2 a, w += dt/2 alpha           (second half kick)
+/// The contact force is evaluated with the half-step velocity (as LIGGGHTS and LAMMPS do).
+class DemSolver {
+public:
+    DemSolver(Particles& particles, Walls& walls, std::vector<Material> materials,
+              DemSettings settings);
+
+    void step();
+    void run(std::uint64_t steps) {
+        for (std::uint64_t s = 0; s < steps; ++s) {
+            step();
+        }
+    }
+
+    double time() const noexcept { return m_time; }
+    std::uint64_t stepCount() const noexcept { return m_steps; }
+    double dt() const noexcept { return m_settings.dt; }
+    const DemSettings& settings() const noexcept { return m_settings; }
+    const NeighborList& neighbors() const noexcept { return m_neighbors; }
+    const std::vector<Material>& materials() const noexcept { return m_materials; }
+    const ContactTable& contactTable() const noexcept { return m_table; }
+
+    /// The touching contacts of the current state, in PairContacts/WallContacts order.
+    void contacts(PairContacts& pairs, WallContacts& wall_contacts) const;
+    /// Elastic energy stored in all contacts (Hertz normal and tangential springs) [J].
+    double elasticEnergy() const;
+    /// Gravitational potential energy -m g.x of the local particles [J].
+    double gravitationalEnergy() const noexcept;
+    /// Largest overlap / radius ratio over the current contacts (walls included).
+    double maxRelativeOverlap() const;
+
+    /// Recomputes forces for the current state (after particles were changed from outside).
+    void refresh();
+
+private:
+    void computeForces();
+    void kick(double half_dt) noexcept;
+
+    Particles& m_particles;
+    Walls& m_walls;
+    std::vector<Material> m_materials;
+    ContactTable m_table;
+    DemSettings m_settings;
+    NeighborList m_neighbors;
+    double m_time = 0.0;
+    std::uint64_t m_steps = 0;
+    // Per pair entry, recomputed every step: the force on i and n x F_t. Both bodies' torques
+    // are -R n x F_t (lever -R_i n on i, +R_j n on j with the force reversed).
+    std::vector<Vec3> m_entry_force;
+    std::vector<Vec3> m_entry_torque_axis;
+    std::vector<Vec3> m_wall_entry_force; ///< scratch for one wall's entries
+};
+
+} // namespace tdem
