@@ -7,21 +7,35 @@
 
 namespace tdem {
 
+/// What a contact remembers between steps: the tangential spring force and the overlap at the last
+/// step (to scale the spring when the contact unloads).
+struct TangentialHistory {
+    Vec3 spring_force; ///< [N], in the tangent plane
+    double overlap = 0.0; ///< [m]
+};
+
 /// Hertz-Mindlin contact with the paper's damping (Kiani-Oshtorjani & Jalali 2019, Eqs. 22-33;
 /// doi:10.1016/j.ijheatmasstransfer.2019.118753), as SPEC section 3 fixes it:
 ///
 ///   F_n = K_n d^(3/2) - eta_n v_n >= 0,     K_n = 4/3 E* sqrt(R*)
 ///   eta_n = alpha sqrt(m* K_n) d^(1/4)      (Eq. 28; equals 2 sqrt(5/6) |beta| sqrt(S_n m*))
-///   F_t = -K_t xi - eta_t v_t, |F_t| <= mu F_n,   K_t = 8 G* sqrt(R* d)
+///   dF_s = -K_t v_t dt,  F_t = F_s - eta_t v_t,  |F_t| <= mu F_n,   K_t = 8 G* sqrt(R* d)
 ///   eta_t = alpha sqrt(2/3 m* K_t)
 ///
 /// d is the overlap, v_n and v_t the normal and tangential parts of the contact-point velocity of
-/// i relative to j, xi the tangential displacement history. eta_t is the Mindlin-consistent
-/// dashpot (the same form as eta_n, written with the tangential tangent stiffness K_t instead of
-/// S_n = 3/2 K_n sqrt(d)), as LIGGGHTS and EDEM use; the paper's eta_t = eta_n is not used
-/// because it over-damps the tangential mode by sqrt(S_n/K_t) ~ 1.2 and breaks the comparison
-/// with the peer codes. When sliding, the spring is reset so that spring plus dashpot equals the
-/// Coulomb limit (the LIGGGHTS convention), so re-sticking starts from a consistent state.
+/// i relative to j, F_s the tangential spring force (the history).
+///
+/// Choices (SPEC leaves them open or the paper is wrong):
+/// - The spring is incremental (Mindlin-Deresiewicz): the force grows by K_t times the slip
+///   increment, and when the contact unloads (d falls) it is scaled by K_t(new)/K_t(old) =
+///   sqrt(d_new/d_old), so it vanishes with the contact. Energy is never created (checked in
+///   the oblique-impact tests). LIGGGHTS' F_t = -K_t(d) xi on the total displacement xi instead
+///   creates ~1% of the impact energy in a sticking impact (measured with that form).
+/// - eta_t is the Mindlin-consistent dashpot (the form of eta_n with the tangential stiffness
+///   K_t in place of S_n = 3/2 K_n sqrt(d)), as LIGGGHTS and EDEM use; the paper's eta_t = eta_n
+///   over-damps the tangential mode by sqrt(S_n/K_t) ~ 1.1.
+/// - When sliding, the spring is reset so that spring plus dashpot equals the Coulomb limit (the
+///   LIGGGHTS convention), so re-sticking starts from a consistent state.
 ///
 /// A wall is the limit R_j, m_j -> infinity: pass R* = R_i, m* = m_i.
 struct ContactKinematics {
@@ -44,47 +58,55 @@ inline Vec3 contactVelocity(const Vec3& v_i, const Vec3& v_j, const Vec3& w_i, c
     return v_i - v_j - cross(w_i * r_i + w_j * r_j, n);
 }
 
-/// Evaluates the contact and advances its tangential history by dt. Pure apart from `history`.
+/// Evaluates the contact and advances its history by dt. Pure apart from `history`.
 inline ContactForce hertzMindlin(const ContactParameters& p, const ContactKinematics& k, double dt,
-                                 Vec3& history) noexcept {
+                                 TangentialHistory& history) noexcept {
     const Vec3& n = k.normal;
-    const double sqrt_rd = std::sqrt(k.effective_radius * k.overlap);
+    const double d = k.overlap;
+    const double sqrt_d = std::sqrt(d);
     const double kn = 4.0 / 3.0 * p.effective_modulus * std::sqrt(k.effective_radius);
     const double vn = dot(k.relative_velocity, n);
-    const double eta_n = p.damping_ratio * std::sqrt(k.effective_mass * kn * std::sqrt(k.overlap));
-    const double fn = std::max(0.0, kn * k.overlap * std::sqrt(k.overlap) - eta_n * vn);
+    const double eta_n = p.damping_ratio * std::sqrt(k.effective_mass * kn * sqrt_d);
+    const double fn = std::max(0.0, kn * d * sqrt_d - eta_n * vn);
 
-    // Keep the history in the current tangent plane with its length (rigid rotation of the
-    // contact), then add this step's tangential slip.
-    const double old_length2 = norm2(history);
+    // Keep the spring in the current tangent plane with its length (rigid rotation of the
+    // contact), scale it down if the contact unloads, then add this step's slip.
+    Vec3 spring = history.spring_force;
+    const double old_length2 = norm2(spring);
     if (old_length2 > 0.0) {
-        history -= n * dot(history, n);
-        const double new_length2 = norm2(history);
-        if (new_length2 > 0.0) {
-            history *= std::sqrt(old_length2 / new_length2);
+        spring -= n * dot(spring, n);
+        const double new_length2 = norm2(spring);
+        double scale = new_length2 > 0.0 ? std::sqrt(old_length2 / new_length2) : 0.0;
+        if (d < history.overlap) {
+            scale *= std::sqrt(d / history.overlap);
         }
+        spring *= scale;
     }
     const Vec3 vt = k.relative_velocity - n * vn;
-    history += vt * dt;
+    const double kt = 8.0 * p.effective_shear_modulus * std::sqrt(k.effective_radius * d);
+    spring -= vt * (kt * dt);
 
-    const double kt = 8.0 * p.effective_shear_modulus * sqrt_rd;
     const double eta_t = p.damping_ratio * std::sqrt(2.0 / 3.0 * k.effective_mass * kt);
-    Vec3 ft = -(history * kt) - vt * eta_t;
+    Vec3 ft = spring - vt * eta_t;
     const double ft_max = p.friction * fn;
     const double ft_length2 = norm2(ft);
     if (ft_length2 > ft_max * ft_max) {
         ft *= ft_max / std::sqrt(ft_length2);
-        history = -(ft + vt * eta_t) / kt;
+        spring = ft + vt * eta_t;
     }
+    history.spring_force = spring;
+    history.overlap = d;
     return {n * fn + ft, ft, fn};
 }
 
-/// Elastic energy stored in a contact: 2/5 K_n d^(5/2) + 1/2 K_t |xi|^2 [J]. For energy checks.
+/// Elastic energy stored in a contact: 2/5 K_n d^(5/2) + |F_s|^2 / (2 K_t) [J]. For energy checks.
 inline double contactElasticEnergy(const ContactParameters& p, double overlap,
-                                   double effective_radius, const Vec3& history) noexcept {
+                                   double effective_radius,
+                                   const TangentialHistory& history) noexcept {
     const double kn = 4.0 / 3.0 * p.effective_modulus * std::sqrt(effective_radius);
     const double kt = 8.0 * p.effective_shear_modulus * std::sqrt(effective_radius * overlap);
-    return 0.4 * kn * overlap * overlap * std::sqrt(overlap) + 0.5 * kt * norm2(history);
+    return 0.4 * kn * overlap * overlap * std::sqrt(overlap) +
+           0.5 * norm2(history.spring_force) / kt;
 }
 
 } // namespace tdem

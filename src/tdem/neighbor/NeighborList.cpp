@@ -90,7 +90,7 @@ void NeighborList::buildPairs(const Particles& particles) {
         row_start[i + 1] += row_start[i];
     }
     neighbor.resize(row_start[n]);
-    history.assign(row_start[n], Vec3{});
+    history.assign(row_start[n], TangentialHistory{});
 
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t i = 0; i < n; ++i) {
@@ -141,7 +141,7 @@ void NeighborList::buildWalls(const Particles& particles, const Walls& walls_in)
     for (std::size_t w = 0; w < walls_in.size(); ++w) {
         WallEntries& entries = walls[w];
         std::vector<std::uint32_t> old_particle;
-        std::vector<Vec3> old_history;
+        std::vector<TangentialHistory> old_history;
         old_particle.swap(entries.particle);
         old_history.swap(entries.history);
         std::size_t old_k = 0;
@@ -156,7 +156,7 @@ void NeighborList::buildWalls(const Particles& particles, const Walls& walls_in)
             }
             const bool carried = old_k < old_particle.size() && old_particle[old_k] == p;
             entries.particle.push_back(p);
-            entries.history.push_back(carried ? old_history[old_k] : Vec3{});
+            entries.history.push_back(carried ? old_history[old_k] : TangentialHistory{});
         }
     }
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "tdem/contact/HertzMindlin.hpp"
 #include "tdem/core/Particles.hpp"
 #include "tdem/core/Vec3.hpp"
 #include "tdem/geometry/Wall.hpp"
@@ -26,12 +27,12 @@ class NeighborList {
 public:
     struct WallEntries {
         std::vector<std::uint32_t> particle;
-        std::vector<Vec3> history;
+        std::vector<TangentialHistory> history;
     };
 
     std::vector<std::uint32_t> row_start;
     std::vector<std::uint32_t> neighbor;
-    std::vector<Vec3> history;
+    std::vector<TangentialHistory> history;
     std::vector<std::uint32_t> incoming_start;
     std::vector<std::uint32_t> incoming_entry;
     std::vector<WallEntries> walls;
@@ -56,7 +57,7 @@ private:
     // Previous lists, kept to carry history across a rebuild without reallocating each time.
     std::vector<std::uint32_t> m_old_row_start;
     std::vector<std::uint32_t> m_old_neighbor;
-    std::vector<Vec3> m_old_history;
+    std::vector<TangentialHistory> m_old_history;
 };
 
 } // namespace tdem

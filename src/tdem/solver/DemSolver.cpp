@@ -98,7 +98,7 @@ void DemSolver::computeForces() {
             const double rj = p.radius[j];
             const double reach = ri + rj;
             if (distance2 >= reach * reach) {
-                list.history[e] = Vec3{};
+                list.history[e] = TangentialHistory{};
                 m_entry_force[e] = Vec3{};
                 m_entry_torque_axis[e] = Vec3{};
                 continue;
@@ -146,7 +146,7 @@ void DemSolver::computeForces() {
             const std::uint32_t i = entries.particle[k];
             const WallContactGeometry g = wall.contact(p.position[i], p.radius[i]);
             if (g.overlap <= 0.0) {
-                entries.history[k] = Vec3{};
+                entries.history[k] = TangentialHistory{};
                 m_wall_entry_force[k] = Vec3{};
                 continue;
             }
