@@ -14,7 +14,11 @@ function(tdem_add_test_suite label)
     target_compile_definitions(${target} PRIVATE TDEM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                  TDEM_BINARY="$<TARGET_FILE:tdem>")
     add_dependencies(${target} tdem)
-    gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+    # One OpenMP thread per test process unless a test asks for more (the determinism tests do):
+    # ctest runs tests side by side, and spinning OpenMP teams on shared cores crawl.
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS ${label}
+                                    ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
 endfunction()
 
 tdem_add_test_suite(unit)
