@@ -51,6 +51,8 @@ public:
     double dt() const noexcept { return m_settings.dt; }
     const DemSettings& settings() const noexcept { return m_settings; }
     const NeighborList& neighbors() const noexcept { return m_neighbors; }
+    const Particles& particles() const noexcept { return m_particles; }
+    Walls& walls() noexcept { return m_walls; }
     const std::vector<Material>& materials() const noexcept { return m_materials; }
     const ContactTable& contactTable() const noexcept { return m_table; }
 

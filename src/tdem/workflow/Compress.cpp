@@ -1,0 +1,93 @@
+#include "tdem/workflow/Compress.hpp"
+
+#include "tdem/core/Error.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace tdem {
+
+CompressResult compress(DemSolver& solver, const CompressSettings& settings, Progress& progress,
+                        const std::function<void(const TargetReached&)>& on_target) {
+    Walls& walls = solver.walls();
+    const auto plate_index = walls.find("plate");
+    if (!plate_index) {
+        throw Error("compress: the container has no plate (a cylinder container is needed)");
+    }
+    auto* plate = std::get_if<PlaneWall>(&walls.walls[*plate_index].shape);
+    const Particles& particles = solver.particles();
+    if (particles.empty() || settings.target_pressures.empty()) {
+        throw Error("compress: there are no particles or no target pressures");
+    }
+    double top = 0.0;
+    double smallest_radius = particles.radius[0];
+    for (std::size_t i = 0; i < particles.localCount(); ++i) {
+        top = std::max(top, particles.position[i].z + particles.radius[i]);
+        smallest_radius = std::min(smallest_radius, particles.radius[i]);
+    }
+    plate->point.z = top + settings.start_gap;
+    plate->velocity = {0.0, 0.0, -settings.plate_speed};
+    solver.refresh();
+
+    const double area = std::numbers::pi * settings.container_radius * settings.container_radius;
+    auto sample = [&] {
+        const double force = walls.walls[*plate_index].force.z;
+        return PlateSample{solver.time(), plate->point.z, force, force / area};
+    };
+    CompressResult result;
+    bool touched = false;
+    std::size_t next = 0;
+    const double start_time = solver.time();
+    const std::size_t n_targets = settings.target_pressures.size();
+    progress.start("compress", 0.0);
+    while (next < n_targets) {
+        solver.step();
+        const PlateSample now = sample();
+        if (!touched && now.force > 0.0) {
+            touched = true;
+            result.first_contact_plate_z = now.plate_z;
+        }
+        if ((solver.stepCount() % settings.record_interval) == 0) {
+            result.plate_curve.push_back(now);
+            const double target = settings.target_pressures[next];
+            progress.update(now.time, solver.stepCount(),
+                            (static_cast<double>(next) + std::clamp(now.pressure / target, 0.0, 1.0)) /
+                                static_cast<double>(n_targets));
+        }
+        if (now.pressure >= settings.target_pressures[next]) {
+            if (settings.relax_time > 0.0) {
+                const Vec3 velocity = plate->velocity;
+                plate->velocity = {};
+                solver.run(static_cast<std::uint64_t>(std::ceil(settings.relax_time / solver.dt())));
+                plate->velocity = velocity;
+            }
+            const PlateSample saved = sample();
+            result.plate_curve.push_back(saved);
+            const TargetReached reached{next, settings.target_pressures[next], saved,
+                                        result.first_contact_plate_z - saved.plate_z};
+            result.targets.push_back(reached);
+            on_target(reached);
+            ++next;
+            continue;
+        }
+        if (now.plate_z < 2.0 * smallest_radius) {
+            throw Error(fmt::format("compress: the plate reached z = {:.4g} m without reaching "
+                                    "{:.4g} Pa (last {:.4g} Pa): is the bed too small?",
+                                    now.plate_z, settings.target_pressures[next], now.pressure));
+        }
+        if (settings.max_time > 0.0 && now.time - start_time > settings.max_time) {
+            throw Error(fmt::format("compress: {:.4g} s passed without reaching {:.4g} Pa "
+                                    "(last {:.4g} Pa); raise compress.max_time or plate_speed",
+                                    settings.max_time, settings.target_pressures[next],
+                                    now.pressure));
+        }
+    }
+    plate->velocity = {};
+    progress.finish(fmt::format("{} targets", n_targets));
+    return result;
+}
+
+} // namespace tdem

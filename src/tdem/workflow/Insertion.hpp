@@ -1,0 +1,31 @@
+#pragma once
+
+#include "tdem/core/Particles.hpp"
+
+#include <cstddef>
+#include <cstdint>
+
+namespace tdem {
+
+/// A vertical cylinder section to fill: axis at x = y = 0.
+struct InsertionRegion {
+    double cylinder_radius = 0.0; ///< [m]
+    double z_min = 0.0;           ///< lowest sphere centre minus radius [m]
+    double z_max = 0.0;           ///< highest sphere centre plus radius [m]
+};
+
+/// Height of a region of the cylinder that holds `count` spheres at `solid_fraction`, counting
+/// only the annulus the centres can reach (radius Rc - R).
+double insertionHeight(std::size_t count, double radius, double cylinder_radius,
+                       double solid_fraction) noexcept;
+
+/// Appends `count` spheres at seeded uniformly random positions in the region, no two
+/// overlapping and none touching the cylinder (random sequential addition: a candidate that
+/// overlaps is redrawn). The same seed gives the same bed. Throws tdem::Error naming the
+/// numbers when the region is too full to place them (random sequential addition jams near a
+/// solid fraction of 0.38).
+void insertRandomSpheres(Particles& particles, std::size_t count, double radius,
+                         const InsertionRegion& region, std::uint64_t seed,
+                         std::uint16_t material = 0, double temperature = 0.0);
+
+} // namespace tdem

@@ -1,0 +1,36 @@
+#include "tdem/workflow/Settle.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tdem {
+
+SettleResult settle(DemSolver& solver, const SettleSettings& settings, Progress& progress) {
+    const Particles& particles = solver.particles();
+    const double n = static_cast<double>(std::max<std::size_t>(particles.localCount(), 1));
+    const double start = solver.time();
+    const std::uint64_t first_step = solver.stepCount();
+    const std::uint64_t interval = std::max<std::uint64_t>(settings.check_interval, 1);
+    const std::uint64_t min_steps = std::max<std::uint64_t>(interval, 1000);
+    SettleResult result;
+    progress.start("settle", settings.max_time);
+    for (;;) {
+        solver.run(interval);
+        result.time = solver.time() - start;
+        result.steps = solver.stepCount() - first_step;
+        result.kinetic_energy_per_particle = particles.kineticEnergy() / n;
+        progress.update(result.time, solver.stepCount(), result.time / settings.max_time);
+        if (result.steps >= min_steps &&
+            result.kinetic_energy_per_particle < settings.kinetic_energy_per_particle) {
+            result.settled = true;
+            break;
+        }
+        if (result.time >= settings.max_time) {
+            break;
+        }
+    }
+    progress.finish(result.endedBy());
+    return result;
+}
+
+} // namespace tdem
