@@ -44,7 +44,8 @@ bool linearFor(const Data& data, double b, Eigen::Vector3d& q) {
         suu += du * du;
         suy += du * (data.y[i] - mean_y);
     }
-    if (!(suu > 1e-300)) {
+    // Relative test: the mean of equal values can differ from them by round-off.
+    if (!(suu > 1e-20 * n * mean_u * mean_u)) {
         return false;
     }
     q = {suy / suu, b, mean_y - suy / suu * mean_u};
