@@ -8,8 +8,8 @@
 namespace tdem {
 
 CharacteristicTime characteristicTime(std::span<const double> times,
-                                      std::span<const double> temperatures, double steady_temperature,
-                                      double initial_temperature) {
+                                      std::span<const double> temperatures,
+                                      double steady_temperature, double initial_temperature) {
     if (times.size() != temperatures.size() || times.size() < 2) {
         throw Error("characteristicTime needs at least two (time, temperature) samples (got " +
                     std::to_string(times.size()) + " times, " +

@@ -7,8 +7,9 @@ namespace tdem {
 /// Eq. (41) on a sampled history of one section (the mid-height bin):
 /// tau = int_0^inf (T_steady - T) dt / (T_steady - T_init).
 struct CharacteristicTime {
-    double tau = 0.0;           ///< [s]
-    double tail_fraction = 0.0; ///< share of tau that is the extrapolated tail beyond the last sample
+    double tau = 0.0; ///< [s]
+    double tail_fraction =
+        0.0; ///< share of tau that is the extrapolated tail beyond the last sample
 };
 
 /// `times` ascending, `temperatures` the section temperature at each. A history that starts after
@@ -18,7 +19,7 @@ struct CharacteristicTime {
 /// slowest Fourier mode dominates late times); otherwise no tail. Throws tdem::Error on fewer than
 /// two samples, unsorted times, mismatched sizes or T_steady == T_init.
 CharacteristicTime characteristicTime(std::span<const double> times,
-                                      std::span<const double> temperatures, double steady_temperature,
-                                      double initial_temperature);
+                                      std::span<const double> temperatures,
+                                      double steady_temperature, double initial_temperature);
 
 } // namespace tdem

@@ -44,9 +44,9 @@ public:
         double jj = 0.0;
         for (const Sample& s : m_samples) {
             const double r = s.temperature - slabTemperature(m_slab, alpha, s.x, s.t);
-            const double j = (slabTemperature(m_slab, up, s.x, s.t) -
-                              slabTemperature(m_slab, down, s.x, s.t)) /
-                             (2.0 * h);
+            const double j =
+                (slabTemperature(m_slab, up, s.x, s.t) - slabTemperature(m_slab, down, s.x, s.t)) /
+                (2.0 * h);
             rj += r * j;
             jj += j * j;
         }
@@ -184,7 +184,8 @@ GammaFit fitGamma(const Slab1D& slab, const Material& solid, std::span<const dou
     // profile from untouched to steady; 16 points per decade keep the bracket narrow.
     const double log_low = std::log(1e-6 * length2 / latest);
     const double log_high = std::log(1e3 * length2 / earliest);
-    const auto steps = static_cast<std::size_t>(std::ceil((log_high - log_low) / std::log(10.0) * 16));
+    const auto steps =
+        static_cast<std::size_t>(std::ceil((log_high - log_low) / std::log(10.0) * 16));
     const double step = (log_high - log_low) / static_cast<double>(steps);
     std::size_t best = 0;
     double best_value = std::numeric_limits<double>::infinity();

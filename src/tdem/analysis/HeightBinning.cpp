@@ -43,8 +43,8 @@ BinWeights binVolumes(std::span<const Vec3> position, std::span<const double> ra
         // out of it (their slices are then zero and skipped).
         const double first_bin = std::clamp(std::floor((z - r - bins.bottom) / width), 0.0, last);
         const double last_bin = std::clamp(std::floor((z + r - bins.bottom) / width), 0.0, last);
-        for (auto k = static_cast<std::size_t>(first_bin);
-             k <= static_cast<std::size_t>(last_bin); ++k) {
+        for (auto k = static_cast<std::size_t>(first_bin); k <= static_cast<std::size_t>(last_bin);
+             ++k) {
             const double v = sphereSliceVolume(z, r, bins.lower(k), bins.upper(k));
             if (v > 0.0) {
                 weights.bin.push_back(static_cast<std::uint32_t>(k));
@@ -70,11 +70,10 @@ std::vector<double> binSolidVolume(const BinWeights& weights) {
     return solid;
 }
 
-std::vector<double> binTemperature(const BinWeights& weights,
-                                   std::span<const double> temperature) {
+std::vector<double> binTemperature(const BinWeights& weights, std::span<const double> temperature) {
     if (temperature.size() != weights.sphereCount()) {
-        throw Error("binTemperature: " + std::to_string(temperature.size()) +
-                    " temperatures for " + std::to_string(weights.sphereCount()) + " spheres");
+        throw Error("binTemperature: " + std::to_string(temperature.size()) + " temperatures for " +
+                    std::to_string(weights.sphereCount()) + " spheres");
     }
     std::vector<double> heat(weights.bins.count, 0.0);
     std::vector<double> solid(weights.bins.count, 0.0);

@@ -17,9 +17,7 @@ struct HeightBins {
     std::size_t count = 0; ///< number of bins
 
     double width() const noexcept { return (top - bottom) / static_cast<double>(count); }
-    double lower(std::size_t k) const noexcept {
-        return bottom + static_cast<double>(k) * width();
-    }
+    double lower(std::size_t k) const noexcept { return bottom + static_cast<double>(k) * width(); }
     double upper(std::size_t k) const noexcept { return k + 1 == count ? top : lower(k + 1); }
     double centre(std::size_t k) const noexcept { return 0.5 * (lower(k) + upper(k)); }
 };

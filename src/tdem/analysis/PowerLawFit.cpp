@@ -3,7 +3,6 @@
 #include "tdem/core/Error.hpp"
 
 #include <Eigen/Dense>
-
 #include <cmath>
 #include <limits>
 #include <string>
@@ -54,7 +53,9 @@ bool linearFor(const Data& data, double b, Eigen::Vector3d& q) {
 
 } // namespace
 
-double PowerLawFit::operator()(double p) const noexcept { return a * std::pow(p, b) + c; }
+double PowerLawFit::operator()(double p) const noexcept {
+    return a * std::pow(p, b) + c;
+}
 
 PowerLawFit fitPowerLaw(std::span<const double> p, std::span<const double> y) {
     if (p.size() != y.size() || p.size() < 3) {
@@ -112,9 +113,8 @@ PowerLawFit fitPowerLaw(std::span<const double> p, std::span<const double> y) {
             const Eigen::Vector3d trial = q + step;
             const double trial_value = data.residualSumSquares(trial);
             if (trial_value < value) {
-                const bool small = (step.cwiseAbs().array() <=
-                                    1e-14 * (q.cwiseAbs().array() + 1e-300))
-                                       .all();
+                const bool small =
+                    (step.cwiseAbs().array() <= 1e-14 * (q.cwiseAbs().array() + 1e-300)).all();
                 q = trial;
                 value = trial_value;
                 lambda = std::max(lambda / 10.0, 1e-15);

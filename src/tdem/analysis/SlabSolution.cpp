@@ -17,7 +17,8 @@ constexpr double image_series_below_fourier_number = 0.05;
 // Sum of (A5)'s series at xi = x/L, Fo = alpha t / L^2. Terms are bounded by
 // 2 scale / (m pi) exp(-m^2 pi^2 Fo); once that bound is below `tolerance` and the ratio of
 // successive bounds below 1/2, the rest sums to less than the bound.
-double fourierSeries(const Slab1D& slab, double xi, double fourier, double scale, double tolerance) {
+double fourierSeries(const Slab1D& slab, double xi, double fourier, double scale,
+                     double tolerance) {
     double sum = 0.0;
     for (int m = 1;; ++m) {
         const double md = static_cast<double>(m);
@@ -71,9 +72,9 @@ double slabTemperature(const Slab1D& slab, double diffusivity, double x, double 
                        SlabSeries series) {
     checkSlab(slab, diffusivity);
     if (!(x >= 0.0 && x <= slab.length) || !(t >= 0.0)) {
-        throw Error("slab solution asked at x = " + std::to_string(x) + " m, t = " +
-                    std::to_string(t) + " s, outside 0 <= x <= L = " +
-                    std::to_string(slab.length) + " m, t >= 0");
+        throw Error("slab solution asked at x = " + std::to_string(x) +
+                    " m, t = " + std::to_string(t) +
+                    " s, outside 0 <= x <= L = " + std::to_string(slab.length) + " m, t >= 0");
     }
     if (x == 0.0) {
         return slab.bottom_temperature;
@@ -86,9 +87,9 @@ double slabTemperature(const Slab1D& slab, double diffusivity, double x, double 
     }
     const double xi = x / slab.length;
     const double fourier = diffusivity * t / (slab.length * slab.length);
-    const bool images = series == SlabSeries::images ||
-                        (series == SlabSeries::automatic &&
-                         fourier < image_series_below_fourier_number);
+    const bool images =
+        series == SlabSeries::images ||
+        (series == SlabSeries::automatic && fourier < image_series_below_fourier_number);
     if (images) {
         return slab.initial_temperature +
                (slab.bottom_temperature - slab.initial_temperature) * unitStepImages(xi, fourier) +

@@ -1,9 +1,9 @@
 #include "tdem/analysis/ContactStatistics.hpp"
+
 #include "tdem/core/Error.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -85,8 +85,7 @@ TEST(ContactStatistics, SimpleCubicHasPeaksAtZeroAndRightAngle) {
     for (std::size_t k = 1; k + 1 < h.pdf.size(); ++k) {
         EXPECT_EQ(h.pdf[k], 0.0);
     }
-    EXPECT_NEAR(meanCoordination(lattice.particles, lattice.pairs, lattice.interior()), 6.0,
-                1e-15);
+    EXPECT_NEAR(meanCoordination(lattice.particles, lattice.pairs, lattice.interior()), 6.0, 1e-15);
     EXPECT_DOUBLE_EQ(meanCoordination(lattice.particles.size(), lattice.pairs),
                      2.0 * 3.0 * 36.0 * 5.0 / 216.0);
 }
@@ -124,8 +123,7 @@ TEST(ContactStatistics, BodyCentredCubicHasOnePeakAtTheCubeDiagonal) {
     const AngleHistogram h = contactAnglePdf(lattice.pairs, 90);
     const double angle = std::acos(1.0 / std::sqrt(3.0));
     EXPECT_NEAR(shareAt(h, angle), 1.0, 1e-14);
-    EXPECT_NEAR(meanCoordination(lattice.particles, lattice.pairs, lattice.interior()), 8.0,
-                1e-15);
+    EXPECT_NEAR(meanCoordination(lattice.particles, lattice.pairs, lattice.interior()), 8.0, 1e-15);
 }
 
 TEST(ContactStatistics, IsotropicNormalsGiveSineDistribution) {

@@ -1,9 +1,9 @@
 #include "tdem/analysis/GammaFit.hpp"
+
 #include "tdem/core/Error.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <limits>
 #include <vector>
 
@@ -62,8 +62,8 @@ TEST(GammaFit, SkipsEmptyBinsAndFitsThePaperTimes) {
     for (std::size_t k = 0; k < data.times.size(); ++k) {
         data.temperatures[k * data.heights.size() + 3] = std::numeric_limits<double>::quiet_NaN();
     }
-    const GammaFit fit = fitGamma(data.slab, data.solid, data.times, data.heights,
-                                  data.temperatures);
+    const GammaFit fit =
+        fitGamma(data.slab, data.solid, data.times, data.heights, data.temperatures);
     EXPECT_NEAR(fit.gamma, gamma, 1e-6 * gamma);
     EXPECT_EQ(fit.points, 7u * 39u);
 }
@@ -78,8 +78,8 @@ TEST(GammaFit, NoisyDataGivesAStandardErrorThatCoversTheTruth) {
     for (std::size_t i = 0; i < data.temperatures.size(); ++i) {
         data.temperatures[i] += (i % 2 == 0 ? 0.5 : -0.5);
     }
-    const GammaFit fit = fitGamma(data.slab, data.solid, data.times, data.heights,
-                                  data.temperatures);
+    const GammaFit fit =
+        fitGamma(data.slab, data.solid, data.times, data.heights, data.temperatures);
     EXPECT_NEAR(fit.gamma, gamma, 0.01 * gamma);
     EXPECT_GT(fit.gamma_std_error, 0.0);
     EXPECT_LT(std::abs(fit.gamma - gamma), 4.0 * fit.gamma_std_error);

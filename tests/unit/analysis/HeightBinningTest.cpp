@@ -1,10 +1,10 @@
 #include "tdem/analysis/HeightBinning.hpp"
-#include "tdem/core/Error.hpp"
 
-#include <gtest/gtest.h>
+#include "tdem/core/Error.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -15,7 +15,9 @@ namespace {
 constexpr double pi = std::numbers::pi;
 
 // Volume of a spherical cap of height h (0 <= h <= 2R), the textbook pi h^2 (3R - h) / 3.
-double capVolume(double radius, double h) { return pi * h * h * (3.0 * radius - h) / 3.0; }
+double capVolume(double radius, double h) {
+    return pi * h * h * (3.0 * radius - h) / 3.0;
+}
 
 TEST(HeightBinning, SliceMatchesCapFormula) {
     const double r = 0.002;

@@ -1,13 +1,13 @@
 // The analytical 1D solution (paper Appendix A) against an independent Crank-Nicolson solution
 // of the heat equation, its own boundary and initial conditions, and the characteristic time.
-#include "tdem/analysis/CharacteristicTime.hpp"
 #include "tdem/analysis/SlabSolution.hpp"
-#include "tdem/core/Error.hpp"
 
-#include <gtest/gtest.h>
+#include "tdem/analysis/CharacteristicTime.hpp"
+#include "tdem/core/Error.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 #include <vector>
 
@@ -94,12 +94,10 @@ TEST(SlabSolution, MeetsBoundaryAndInitialConditions) {
             // Just after the start the interior away from the walls has not moved: at
             // Fo = 2.3e-9 the wall signal at 0.1 L is erfc(1000) = 0.
             if (x >= 0.1 && x <= 0.77) {
-                EXPECT_NEAR(slabTemperature(slab, alpha, x, 1e-6), slab.initial_temperature,
-                            1e-12);
+                EXPECT_NEAR(slabTemperature(slab, alpha, x, 1e-6), slab.initial_temperature, 1e-12);
             }
             // Long after, the steady line.
-            EXPECT_NEAR(slabTemperature(slab, alpha, x, 1e4), slabSteadyTemperature(slab, x),
-                        1e-9);
+            EXPECT_NEAR(slabTemperature(slab, alpha, x, 1e4), slabSteadyTemperature(slab, x), 1e-9);
         }
     }
 }
@@ -193,9 +191,8 @@ TEST(SlabSolution, CharacteristicTimeOfSampledHistoryMatchesClosedForm) {
 
     // Truncated at 3 decay times, the exponential tail restores it (late times are one mode).
     const std::size_t cut = 3001;
-    const CharacteristicTime short_tau =
-        characteristicTime(std::span(times).first(cut), std::span(history).first(cut), 450.0,
-                           300.0);
+    const CharacteristicTime short_tau = characteristicTime(
+        std::span(times).first(cut), std::span(history).first(cut), 450.0, 300.0);
     EXPECT_GT(short_tau.tail_fraction, 1e-3);
     EXPECT_NEAR(short_tau.tau, 1.0 / (8.0 * alpha), 1e-5 / (8.0 * alpha));
 }
