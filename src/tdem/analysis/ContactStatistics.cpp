@@ -52,14 +52,6 @@ double meanCoordination(std::size_t particle_count, const PairContacts& pairs) n
                : 2.0 * static_cast<double>(pairs.size()) / static_cast<double>(particle_count);
 }
 
-bool BulkRegion::contains(const Vec3& centre) const noexcept {
-    const double dx = centre.x - axis_x;
-    const double dy = centre.y - axis_y;
-    const double inner = radius - margin;
-    return centre.z >= z_bottom + margin && centre.z <= z_top - margin && inner >= 0.0 &&
-           dx * dx + dy * dy <= inner * inner;
-}
-
 double meanCoordination(const Particles& particles, const PairContacts& pairs,
                         const BulkRegion& region) {
     const std::size_t n = particles.localCount();

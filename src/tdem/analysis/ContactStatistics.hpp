@@ -1,5 +1,6 @@
 #pragma once
 
+#include "tdem/analysis/BulkRegion.hpp"
 #include "tdem/contact/ContactGeometry.hpp"
 #include "tdem/core/Particles.hpp"
 #include "tdem/core/Vec3.hpp"
@@ -32,20 +33,6 @@ AngleHistogram contactAnglePdf(const PairContacts& pairs, std::size_t bin_count)
 
 /// Mean coordination number over all particles: 2 pairs / N (0 for N = 0).
 double meanCoordination(std::size_t particle_count, const PairContacts& pairs) noexcept;
-
-/// The bulk of a cylindrical bed: centres at least `margin` from the bottom (z_bottom), the plate
-/// (z_top) and the side wall (radius about the vertical axis through axis_x, axis_y). The usual
-/// margin is 2R, which removes the ordered layers next to the walls.
-struct BulkRegion {
-    double z_bottom = 0.0;
-    double z_top = 0.0;
-    double axis_x = 0.0;
-    double axis_y = 0.0;
-    double radius = 0.0;
-    double margin = 0.0;
-
-    bool contains(const Vec3& centre) const noexcept;
-};
 
 /// Mean coordination number of the local particles whose centre lies in `region`: the number of
 /// particle-particle contacts they take part in (a partner outside the region still counts)

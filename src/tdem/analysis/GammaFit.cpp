@@ -224,6 +224,7 @@ GammaFit fitGamma(const Slab1D& slab, const Material& solid, std::span<const dou
     fit.gamma = fit.diffusivity * solid.density * solid.heat_capacity / solid.conductivity;
     fit.points = misfit.size();
     fit.rms_residual = std::sqrt(value / static_cast<double>(fit.points));
+    fit.sensitivity = std::sqrt(curvature / static_cast<double>(fit.points));
     if (fit.points > 1 && curvature > 0.0) {
         const double variance = value / static_cast<double>(fit.points - 1);
         fit.gamma_std_error = fit.gamma * std::sqrt(variance / curvature);

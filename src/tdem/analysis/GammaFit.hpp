@@ -27,6 +27,10 @@ struct GammaFit {
     double rms_residual = 0.0;    ///< sqrt(mean (T_data - T_analytic)^2) [K]
     double gamma_std_error = 0.0; ///< linearised standard error of gamma (0 with one point)
     std::size_t points = 0;       ///< data points used (NaN entries skipped)
+    /// RMS of dT/d(ln gamma) over the points [K]: how much the analytic profiles move when gamma
+    /// changes by a factor e. Near zero (all profiles untouched or already steady) the data do
+    /// not determine gamma and the fit is arbitrary.
+    double sensitivity = 0.0;
 };
 
 /// Least-squares gamma between binned temperatures and Eq. (A5). `temperatures` is row-major

@@ -86,6 +86,22 @@ TEST(GammaFit, NoisyDataGivesAStandardErrorThatCoversTheTruth) {
     EXPECT_NEAR(fit.rms_residual, 0.5, 0.05);
 }
 
+TEST(GammaFit, SensitivityFlagsUninformativeData) {
+    // Profiles at Fo ~ 0.02 ... 0.2 move by tens of K per e-fold of gamma; profiles all at
+    // Fo >= 50 are steady to 1e-200 and carry no information.
+    const double gamma = 0.0104;
+    const double alpha = diffusivityFromGamma(gamma, Material{});
+    const double unit = 0.14 * 0.14 / alpha;
+    Synthetic informative(gamma, {0.02 * unit, 0.2 * unit});
+    const GammaFit good = fitGamma(informative.slab, informative.solid, informative.times,
+                                   informative.heights, informative.temperatures);
+    EXPECT_GT(good.sensitivity, 5.0);
+    Synthetic steady(gamma, {50.0 * unit, 80.0 * unit});
+    const GammaFit flat =
+        fitGamma(steady.slab, steady.solid, steady.times, steady.heights, steady.temperatures);
+    EXPECT_LT(flat.sensitivity, 1e-6);
+}
+
 TEST(GammaFit, RejectsUnusableData) {
     Synthetic data(0.01, {0.0});
     EXPECT_THROW(fitGamma(data.slab, data.solid, data.times, data.heights, data.temperatures),
