@@ -39,6 +39,11 @@ BinWeights binVolumes(std::span<const Vec3> position, std::span<const double> ra
     for (std::size_t s = 0; s < position.size(); ++s) {
         const double z = position[s].z;
         const double r = radius[s];
+        if (!std::isfinite(z) || !(r > 0.0) || !std::isfinite(r)) {
+            throw Error("binVolumes: sphere " + std::to_string(s) + " has height " +
+                        std::to_string(z) + " m, radius " + std::to_string(r) +
+                        " m (need finite, radius > 0)");
+        }
         // The bins a sphere can touch; the clamp keeps spheres outside the range from indexing
         // out of it (their slices are then zero and skipped).
         const double first_bin = std::clamp(std::floor((z - r - bins.bottom) / width), 0.0, last);

@@ -40,8 +40,8 @@ struct BinWeights {
     std::size_t sphereCount() const noexcept { return offset.empty() ? 0 : offset.size() - 1; }
 };
 
-/// Splits every sphere over the bins. Throws tdem::Error on an empty or inverted bin range or on
-/// mismatched array sizes.
+/// Splits every sphere over the bins. Throws tdem::Error on an empty or inverted bin range,
+/// mismatched array sizes, a non-finite height or a radius that is not > 0.
 BinWeights binVolumes(std::span<const Vec3> position, std::span<const double> radius,
                       const HeightBins& bins);
 /// Same, for the local particles of a store.

@@ -2,7 +2,8 @@
 
 #include "tdem/core/Error.hpp"
 
-#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -11,11 +12,53 @@
 namespace tdem {
 namespace {
 
+using Vector3 = std::array<double, 3>;
+using Matrix3 = std::array<Vector3, 3>;
+
+/// Solves m x = rhs by Gaussian elimination with partial pivoting; false when m is singular to
+/// round-off (the caller then damps more).
+bool solve3(Matrix3 m, Vector3 rhs, Vector3& x) {
+    double largest = 0.0;
+    for (const Vector3& row : m) {
+        for (const double value : row) {
+            largest = std::max(largest, std::abs(value));
+        }
+    }
+    for (int col = 0; col < 3; ++col) {
+        int pivot = col;
+        for (int row = col + 1; row < 3; ++row) {
+            if (std::abs(m[row][col]) > std::abs(m[pivot][col])) {
+                pivot = row;
+            }
+        }
+        if (!(std::abs(m[pivot][col]) > 1e-300 + 1e-15 * largest)) {
+            return false;
+        }
+        std::swap(m[col], m[pivot]);
+        std::swap(rhs[col], rhs[pivot]);
+        for (int row = col + 1; row < 3; ++row) {
+            const double factor = m[row][col] / m[col][col];
+            for (int k = col; k < 3; ++k) {
+                m[row][k] -= factor * m[col][k];
+            }
+            rhs[row] -= factor * rhs[col];
+        }
+    }
+    for (int row = 2; row >= 0; --row) {
+        double sum = rhs[row];
+        for (int k = row + 1; k < 3; ++k) {
+            sum -= m[row][k] * x[k];
+        }
+        x[row] = sum / m[row][row];
+    }
+    return true;
+}
+
 struct Data {
     std::vector<double> log_p;
     std::span<const double> y;
 
-    double residualSumSquares(const Eigen::Vector3d& q) const {
+    double residualSumSquares(const Vector3& q) const {
         double sum = 0.0;
         for (std::size_t i = 0; i < y.size(); ++i) {
             const double r = y[i] - (q[0] * std::exp(q[1] * log_p[i]) + q[2]);
@@ -26,7 +69,7 @@ struct Data {
 };
 
 /// Best a, c for a fixed exponent b (linear least squares on u = p^b); false when u is constant.
-bool linearFor(const Data& data, double b, Eigen::Vector3d& q) {
+bool linearFor(const Data& data, double b, Vector3& q) {
     const auto n = static_cast<double>(data.y.size());
     double mean_u = 0.0;
     double mean_y = 0.0;
@@ -72,10 +115,10 @@ PowerLawFit fitPowerLaw(std::span<const double> p, std::span<const double> y) {
 
     // Start: the exponent on a 0.01 grid over [-3, 3] with its best linear a, c. b = 0 is skipped:
     // there p^b is constant and a, c are not separable.
-    Eigen::Vector3d q = Eigen::Vector3d::Zero();
+    Vector3 q{};
     double best = std::numeric_limits<double>::infinity();
     for (int k = -300; k <= 300; ++k) {
-        Eigen::Vector3d trial;
+        Vector3 trial{};
         if (k != 0 && linearFor(data, 0.01 * k, trial)) {
             const double value = data.residualSumSquares(trial);
             if (value < best) {
@@ -92,29 +135,44 @@ PowerLawFit fitPowerLaw(std::span<const double> p, std::span<const double> y) {
     double value = best;
     double lambda = 1e-3;
     for (fit.iterations = 0; fit.iterations < 500; ++fit.iterations) {
-        Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
-        Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
+        Matrix3 normal{};
+        Vector3 gradient{};
         for (std::size_t i = 0; i < y.size(); ++i) {
             const double power = std::exp(q[1] * data.log_p[i]);
-            const Eigen::Vector3d row(power, q[0] * power * data.log_p[i], 1.0);
-            normal += row * row.transpose();
-            gradient += row * (y[i] - (q[0] * power + q[2]));
+            const Vector3 row{power, q[0] * power * data.log_p[i], 1.0};
+            const double residual = y[i] - (q[0] * power + q[2]);
+            for (int r = 0; r < 3; ++r) {
+                for (int c = 0; c < 3; ++c) {
+                    normal[r][c] += row[r] * row[c];
+                }
+                gradient[r] += row[r] * residual;
+            }
         }
-        const double scale = normal.diagonal().maxCoeff();
-        if (value == 0.0 || gradient.cwiseAbs().maxCoeff() <= 1e-30 * scale) {
+        const double scale = std::max({normal[0][0], normal[1][1], normal[2][2]});
+        const double steepest =
+            std::max({std::abs(gradient[0]), std::abs(gradient[1]), std::abs(gradient[2])});
+        if (value == 0.0 || steepest <= 1e-30 * scale) {
             fit.converged = true;
             break;
         }
         bool improved = false;
         while (lambda < 1e20) {
-            Eigen::Matrix3d damped = normal;
-            damped.diagonal() *= 1.0 + lambda;
-            const Eigen::Vector3d step = damped.ldlt().solve(gradient);
-            const Eigen::Vector3d trial = q + step;
+            Matrix3 damped = normal;
+            for (int r = 0; r < 3; ++r) {
+                damped[r][r] *= 1.0 + lambda;
+            }
+            Vector3 step{};
+            if (!solve3(damped, gradient, step)) {
+                lambda *= 10.0;
+                continue;
+            }
+            const Vector3 trial{q[0] + step[0], q[1] + step[1], q[2] + step[2]};
             const double trial_value = data.residualSumSquares(trial);
             if (trial_value < value) {
-                const bool small =
-                    (step.cwiseAbs().array() <= 1e-14 * (q.cwiseAbs().array() + 1e-300)).all();
+                bool small = true;
+                for (int r = 0; r < 3; ++r) {
+                    small = small && std::abs(step[r]) <= 1e-14 * (std::abs(q[r]) + 1e-300);
+                }
                 q = trial;
                 value = trial_value;
                 lambda = std::max(lambda / 10.0, 1e-15);

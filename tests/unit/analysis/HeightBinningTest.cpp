@@ -124,6 +124,11 @@ TEST(HeightBinning, RejectsBadInput) {
     EXPECT_THROW(binVolumes(position, radius, HeightBins{0.0, 1.0, 2}), Error);
     EXPECT_THROW(binVolumes(position, std::span(radius).first(1), HeightBins{1.0, 1.0, 2}), Error);
     EXPECT_THROW(binVolumes(position, std::span(radius).first(1), HeightBins{0.0, 1.0, 0}), Error);
+    const std::vector<Vec3> nan_height{{0, 0, std::nan("")}};
+    EXPECT_THROW(binVolumes(nan_height, std::span(radius).first(1), HeightBins{0.0, 1.0, 2}),
+                 Error);
+    const std::vector<double> zero_radius{0.0};
+    EXPECT_THROW(binVolumes(position, zero_radius, HeightBins{0.0, 1.0, 2}), Error);
 }
 
 } // namespace
