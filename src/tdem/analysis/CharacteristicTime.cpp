@@ -41,7 +41,11 @@ CharacteristicTime characteristicTime(std::span<const double> times,
     double tail = 0.0;
     if (d_prev * d_last > 0.0 && std::abs(d_last) < std::abs(d_prev)) {
         const double rate = std::log(d_prev / d_last) / (times[n - 1] - times[n - 2]);
-        tail = d_last / rate;
+        // A decay slower than the whole record is a plateau (T_steady a little off, noise), not
+        // a measured approach: extrapolating it would add an unbounded tail.
+        if (rate * times[n - 1] > 1.0) {
+            tail = d_last / rate;
+        }
     }
     const double tau = (integral + tail) / span;
     return {tau, tau != 0.0 ? tail / span / tau : 0.0};

@@ -16,7 +16,10 @@ struct CharacteristicTime {
 /// t = 0 is preceded by (0, T_init). The integral uses the trapezoidal rule up to the last sample
 /// and, when the last two deviations T_steady - T have the same sign and shrink, adds the tail of
 /// an exponential through them, d_last / k with k = ln(d_prev / d_last) / (t_last - t_prev) (the
-/// slowest Fourier mode dominates late times); otherwise no tail. Throws tdem::Error on fewer than
+/// slowest Fourier mode dominates late times), provided its decay time 1/k is shorter than the
+/// record t_last (a slower "decay" is a plateau: T_steady slightly off, or noise); otherwise no
+/// tail. T_steady should be the steady value of the same section (the steady solve binned alike),
+/// else the plateau offset integrates into tau. Throws tdem::Error on fewer than
 /// two samples, unsorted times, mismatched sizes or T_steady == T_init.
 CharacteristicTime characteristicTime(std::span<const double> times,
                                       std::span<const double> temperatures,

@@ -19,10 +19,10 @@ struct PowerLawFit {
 };
 
 /// Least-squares fit of y = a p^b + c by Levenberg-Marquardt (analytic Jacobian, Marquardt's
-/// diagonal scaling, the 3x3 damped normal equations solved directly). The start is found from the data: for fixed b the model is linear in a and
-/// c, so a scan of b over [-3, 3] solving that 2x2 problem at each b gives the best (a, b, c)
-/// before any nonlinear step. Throws tdem::Error on fewer than 3 points, mismatched sizes or a
-/// p <= 0.
+/// diagonal scaling, the 3x3 damped normal equations solved directly). The start is found from the
+/// data: for fixed b the model is linear in a and c, so a scan of b over [-3, 3] solving that 2x2
+/// problem at each b gives the best (a, b, c) before any nonlinear step. Throws tdem::Error on
+/// fewer than 3 points, mismatched sizes or a p <= 0.
 PowerLawFit fitPowerLaw(std::span<const double> p, std::span<const double> y);
 
 } // namespace tdem

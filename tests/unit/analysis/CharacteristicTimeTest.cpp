@@ -47,6 +47,19 @@ TEST(CharacteristicTime, NoTailWhenTheHistoryOvershoots) {
     EXPECT_EQ(tau.tail_fraction, 0.0);
 }
 
+TEST(CharacteristicTime, NoTailForAPlateau) {
+    // The history settles 0.05 K short of the given T_steady: the last two deviations barely
+    // shrink (decay time far beyond the record), so no tail, and tau is the trapezoid sum.
+    const std::vector<double> times{0.0, 10.0, 20.0, 30.0};
+    const std::vector<double> temperature{300.0, 449.95, 449.95000001, 449.95000002};
+    const CharacteristicTime tau = characteristicTime(times, temperature, 450.0, 300.0);
+    const double d1 = 0.05;
+    const double d2 = 450.0 - 449.95000001;
+    const double d3 = 450.0 - 449.95000002;
+    EXPECT_NEAR(tau.tau, 5.0 * ((150.0 + d1) + (d1 + d2) + (d2 + d3)) / 150.0, 1e-12);
+    EXPECT_EQ(tau.tail_fraction, 0.0);
+}
+
 TEST(CharacteristicTime, RejectsBadHistories) {
     const std::vector<double> times{0.0, 1.0, 1.0};
     const std::vector<double> temperature{300.0, 400.0, 420.0};
