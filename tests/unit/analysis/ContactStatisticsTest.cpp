@@ -1,9 +1,9 @@
 #include "tdem/analysis/ContactStatistics.hpp"
-
 #include "tdem/core/Error.hpp"
 
-#include <cmath>
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <numbers>
 #include <random>
 #include <vector>

@@ -1,9 +1,9 @@
 #include "tdem/analysis/GammaFit.hpp"
-
 #include "tdem/core/Error.hpp"
 
-#include <cmath>
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <limits>
 #include <vector>
 

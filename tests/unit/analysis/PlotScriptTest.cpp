@@ -1,12 +1,14 @@
 // tools/plot.py on a synthetic output directory holding every CSV it knows: each PNG must appear
 // and be non-empty. Skipped only where /usr/bin/python3 has no matplotlib.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <gtest/gtest.h>
 #include <numbers>
 #include <string>
+#include <unistd.h>
 
 namespace tdem {
 namespace {
@@ -17,6 +19,11 @@ bool havePythonMatplotlib() {
     static const bool available =
         std::system("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null 2>&1") == 0;
     return available;
+}
+
+/// A fresh folder under the system temp directory, unique to this process.
+fs::path scratchDirectory(const std::string& prefix) {
+    return fs::temp_directory_path() / (prefix + std::to_string(::getpid()));
 }
 
 int runPlot(const fs::path& dir) {
@@ -106,10 +113,7 @@ TEST(PlotScript, WritesEveryPlot) {
     if (!havePythonMatplotlib()) {
         GTEST_SKIP() << "/usr/bin/python3 has no matplotlib/numpy";
     }
-    const fs::path dir =
-        fs::temp_directory_path() /
-        ("tdem-plot-test-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-         "-" + std::to_string(std::rand()));
+    const fs::path dir = scratchDirectory("tdem-plot-test-");
     fs::remove_all(dir);
     writeOutputs(dir);
     const int status = runPlot(dir);
@@ -132,8 +136,7 @@ TEST(PlotScript, MissingDirectoryIsAnErrorAndAnEmptyOneIsNot) {
     if (!havePythonMatplotlib()) {
         GTEST_SKIP() << "/usr/bin/python3 has no matplotlib/numpy";
     }
-    const fs::path dir =
-        fs::temp_directory_path() / ("tdem-plot-empty-" + std::to_string(std::rand()));
+    const fs::path dir = scratchDirectory("tdem-plot-empty-");
     fs::remove_all(dir);
     fs::create_directories(dir);
     EXPECT_EQ(runPlot(dir), 0);

@@ -7,8 +7,9 @@
 #include "tdem/analysis/HeightBinning.hpp"
 #include "tdem/analysis/SlabSolution.hpp"
 
-#include <cmath>
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <random>
 #include <vector>
 
