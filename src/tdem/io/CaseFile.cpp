@@ -1,0 +1,839 @@
+#include "tdem/io/CaseFile.hpp"
+
+#include "tdem/core/Error.hpp"
+#include "tdem/io/Numbers.hpp"
+
+#include <fmt/core.h>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <utility>
+
+namespace tdem {
+namespace {
+
+constexpr std::array<std::pair<std::string_view, ContainerType>, 2> container_names{{
+    {"cylinder", ContainerType::Cylinder},
+    {"none", ContainerType::None},
+}};
+constexpr std::array<std::pair<std::string_view, ConductanceModel>, 4> model_names{{
+    {"kiani-jalali", ConductanceModel::KianiJalali},
+    {"batchelor-obrien", ConductanceModel::BatchelorOBrien},
+    {"argento-bouvard", ConductanceModel::ArgentoBouvard},
+    {"ott", ConductanceModel::Ott},
+}};
+constexpr std::array<std::pair<std::string_view, ContactRadiusModel>, 2> contact_radius_names{{
+    {"geometric", ContactRadiusModel::Geometric},
+    {"hertz", ContactRadiusModel::Hertz},
+}};
+constexpr std::array<std::pair<std::string_view, HeatSolverKind>, 3> solver_names{{
+    {"explicit", HeatSolverKind::Explicit},
+    {"implicit", HeatSolverKind::Implicit},
+    {"steady", HeatSolverKind::Steady},
+}};
+constexpr std::array<std::pair<std::string_view, ImplicitScheme>, 2> scheme_names{{
+    {"backward-euler", ImplicitScheme::BackwardEuler},
+    {"crank-nicolson", ImplicitScheme::CrankNicolson},
+}};
+
+template <class Enum, std::size_t N>
+std::string_view nameOf(const std::array<std::pair<std::string_view, Enum>, N>& table,
+                        Enum value) noexcept {
+    for (const auto& [name, v] : table) {
+        if (v == value) {
+            return name;
+        }
+    }
+    return "?";
+}
+
+std::string_view typeName(const toml::node& node) {
+    switch (node.type()) {
+    case toml::node_type::table:
+        return "a table";
+    case toml::node_type::array:
+        return "an array";
+    case toml::node_type::string:
+        return "a string";
+    case toml::node_type::integer:
+        return "an integer";
+    case toml::node_type::floating_point:
+        return "a float";
+    case toml::node_type::boolean:
+        return "a boolean";
+    case toml::node_type::date:
+    case toml::node_type::time:
+    case toml::node_type::date_time:
+        return "a date/time";
+    case toml::node_type::none:
+        break;
+    }
+    return "nothing";
+}
+
+int lineOf(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
+
+/// Levenshtein distance, to suggest the key a typo meant.
+std::size_t editDistance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) {
+        row[j] = j;
+    }
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t above = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string unknownNameMessage(std::string_view what, std::string_view name,
+                               const std::vector<std::string>& valid) {
+    std::string message = fmt::format("unknown {}", what);
+    const auto best = std::min_element(valid.begin(), valid.end(), [&](auto& x, auto& y) {
+        return editDistance(name, x) < editDistance(name, y);
+    });
+    if (best != valid.end() && editDistance(name, *best) <= 2) {
+        message += fmt::format("; did you mean '{}'?", *best);
+    }
+    message += " Valid: ";
+    for (std::size_t k = 0; k < valid.size(); ++k) {
+        message += (k ? ", " : "") + valid[k];
+    }
+    return message;
+}
+
+/// One [section] of the case file. Each read marks its key as known, so finish() can report
+/// every key the program does not understand.
+class Section {
+public:
+    Section(const toml::table* table, std::string path, const std::string& file)
+        : m_table(table), m_path(std::move(path)), m_file(file) {}
+
+    bool present() const noexcept { return m_table != nullptr; }
+    bool has(std::string_view key) const { return node(key) != nullptr; }
+
+    /// An error about `key`, at its line if given, else at the section's line.
+    [[noreturn]] void fail(std::string_view key, const std::string& message) const {
+        const toml::node* n = node(key);
+        int line = n ? lineOf(*n) : (m_table ? lineOf(*m_table) : 0);
+        throw Error(ErrorContext{m_file, line, keyPath(key)}, message);
+    }
+    void check(std::string_view key, bool ok, const std::string& message) const {
+        if (!ok) {
+            fail(key, message);
+        }
+    }
+
+    void read(std::string_view key, double& out) {
+        if (const toml::node* n = take(key)) {
+            out = number(key, *n);
+        }
+    }
+    void read(std::string_view key, std::optional<double>& out) {
+        if (const toml::node* n = take(key)) {
+            out = number(key, *n);
+        }
+    }
+    void read(std::string_view key, bool& out) {
+        if (const toml::node* n = take(key)) {
+            const auto* value = n->as_boolean();
+            check(key, value != nullptr,
+                  fmt::format("expected a boolean (true or false), got {}", typeName(*n)));
+            out = value->get();
+        }
+    }
+    /// An integer in [min, max].
+    void read(std::string_view key, long long& out, long long min, long long max) {
+        if (const toml::node* n = take(key)) {
+            const auto* value = n->as_integer();
+            if (value == nullptr) {
+                const auto* as_float = n->as_floating_point();
+                fail(key, as_float ? fmt::format("expected an integer, got the float {} (write it "
+                                                 "without a decimal point or exponent)",
+                                                 formatShortest(as_float->get()))
+                                   : fmt::format("expected an integer, got {}", typeName(*n)));
+            }
+            out = value->get();
+            check(key, out >= min && out <= max,
+                  fmt::format("expected an integer in [{}, {}], got {}", min, max, out));
+        }
+    }
+    void read(std::string_view key, std::string& out) {
+        if (const toml::node* n = take(key)) {
+            const auto* value = n->as_string();
+            check(key, value != nullptr, fmt::format("expected a string, got {}", typeName(*n)));
+            out = value->get();
+        }
+    }
+    void read(std::string_view key, std::vector<double>& out) {
+        if (const toml::node* n = take(key)) {
+            const auto* array = n->as_array();
+            check(key, array != nullptr,
+                  fmt::format("expected an array of numbers, got {}", typeName(*n)));
+            out.clear();
+            for (std::size_t k = 0; k < array->size(); ++k) {
+                out.push_back(number(fmt::format("{}[{}]", key, k), (*array)[k], lineOf(*n)));
+            }
+        }
+    }
+    void read(std::string_view key, Vec3& out) {
+        if (take(key) != nullptr) {
+            std::vector<double> values;
+            read(key, values);
+            check(key, values.size() == 3,
+                  fmt::format("expected an array of 3 numbers [x, y, z], got {}", values.size()));
+            out = {values[0], values[1], values[2]};
+        }
+    }
+    template <class Enum, std::size_t N>
+    void read(std::string_view key, Enum& out,
+              const std::array<std::pair<std::string_view, Enum>, N>& names) {
+        if (const toml::node* n = take(key)) {
+            const auto* value = n->as_string();
+            std::string valid;
+            for (const auto& [name, v] : names) {
+                valid += fmt::format("{}\"{}\"", valid.empty() ? "" : ", ", name);
+            }
+            check(key, value != nullptr,
+                  fmt::format("expected a string, one of {}; got {}", valid, typeName(*n)));
+            for (const auto& [name, v] : names) {
+                if (name == value->get()) {
+                    out = v;
+                    return;
+                }
+            }
+            fail(key, fmt::format("unknown value \"{}\"; expected one of {}", value->get(), valid));
+        }
+    }
+
+    /// Reports the first key of this section that no read asked for.
+    void finish() const {
+        if (m_table == nullptr) {
+            return;
+        }
+        for (auto&& [key, value] : *m_table) {
+            if (std::find(m_known.begin(), m_known.end(), key.str()) == m_known.end()) {
+                throw Error(ErrorContext{m_file, static_cast<int>(key.source().begin.line),
+                                         keyPath(key.str())},
+                            unknownNameMessage(fmt::format("key in [{}]", m_path), key.str(),
+                                               m_known));
+            }
+        }
+    }
+
+private:
+    const toml::node* node(std::string_view key) const {
+        return m_table ? m_table->get(key) : nullptr;
+    }
+    const toml::node* take(std::string_view key) {
+        m_known.emplace_back(key);
+        return node(key);
+    }
+    std::string keyPath(std::string_view key) const { return fmt::format("{}.{}", m_path, key); }
+
+    double number(std::string_view key, const toml::node& n, int fallback_line = 0) const {
+        // Array elements written inline carry their own line; keep the array's if they do not.
+        const int line = lineOf(n) > 0 ? lineOf(n) : fallback_line;
+        const ErrorContext context{m_file, line, keyPath(key)};
+        double value = 0.0;
+        if (const auto* f = n.as_floating_point()) {
+            value = f->get();
+        } else if (const auto* i = n.as_integer()) {
+            value = static_cast<double>(i->get());
+        } else {
+            throw Error(context, fmt::format("expected a number, got {}", typeName(n)));
+        }
+        if (!std::isfinite(value)) {
+            throw Error(context, fmt::format("expected a finite number, got {}", value));
+        }
+        return value;
+    }
+
+    const toml::table* m_table;
+    std::string m_path;
+    const std::string& m_file;
+    std::vector<std::string> m_known;
+};
+
+std::string rangeMessage(std::string_view expected, double got) {
+    return fmt::format("expected {}, got {}", expected, formatShortest(got));
+}
+
+void readMaterial(Section& s, Material& m) {
+    s.read("density", m.density);
+    s.check("density", m.density > 0.0, rangeMessage("a density > 0 [kg/m^3]", m.density));
+    s.read("youngs_modulus", m.youngs_modulus);
+    s.check("youngs_modulus", m.youngs_modulus > 0.0,
+            rangeMessage("a Young's modulus > 0 [Pa]", m.youngs_modulus));
+    s.read("poisson_ratio", m.poisson_ratio);
+    s.check("poisson_ratio", m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5,
+            rangeMessage("a Poisson ratio in (-1, 0.5)", m.poisson_ratio));
+    s.read("restitution", m.restitution);
+    s.check("restitution", m.restitution > 0.0 && m.restitution <= 1.0,
+            rangeMessage("a restitution coefficient in (0, 1]", m.restitution));
+    s.read("friction", m.friction);
+    s.check("friction", m.friction >= 0.0, rangeMessage("a friction coefficient >= 0", m.friction));
+    s.read("conductivity", m.conductivity);
+    s.check("conductivity", m.conductivity > 0.0,
+            rangeMessage("a conductivity > 0 [W/(m K)]", m.conductivity));
+    s.read("heat_capacity", m.heat_capacity);
+    s.check("heat_capacity", m.heat_capacity > 0.0,
+            rangeMessage("a specific heat > 0 [J/(kg K)]", m.heat_capacity));
+}
+
+void readContainer(Section& s, ContainerConfig& c) {
+    s.read("type", c.type, container_names);
+    s.read("radius", c.radius);
+    s.check("radius", c.radius > 0.0, rangeMessage("a radius > 0 [m]", c.radius));
+    s.read("height", c.height);
+    s.check("height", c.height > 0.0, rangeMessage("a height > 0 [m]", c.height));
+    s.read("plate_z", c.plate_z);
+    s.check("plate_z", !c.plate_z || *c.plate_z > 0.0,
+            rangeMessage("a plate height > 0 [m] (the bottom wall is z = 0)", c.plate_z.value_or(0)));
+}
+
+void readParticles(Section& s, ParticlesConfig& p, const std::filesystem::path& base_dir) {
+    long long count = static_cast<long long>(p.count);
+    s.read("count", count, 0, std::numeric_limits<std::uint32_t>::max());
+    p.count = static_cast<std::size_t>(count);
+    s.read("radius", p.radius);
+    s.check("radius", p.radius > 0.0, rangeMessage("a radius > 0 [m]", p.radius));
+    long long seed = static_cast<long long>(p.seed);
+    s.read("seed", seed, 0, std::numeric_limits<long long>::max());
+    p.seed = static_cast<std::uint64_t>(seed);
+    std::string file;
+    s.read("file", file);
+    if (s.has("file")) {
+        s.check("file", !file.empty(), "expected a file name, got an empty string");
+        const std::filesystem::path path(file);
+        p.file = path.is_absolute() || base_dir.empty() ? path : base_dir / path;
+        for (const char* key : {"count", "radius", "insertion_solid_fraction", "initial_speed"}) {
+            s.check(key, !s.has(key),
+                    fmt::format("'{}' is for random insertion and cannot be combined with "
+                                "'particles.file'; remove one of them",
+                                key));
+        }
+    } else {
+        s.check("count", p.count > 0,
+                "expected count > 0 (or give 'particles.file' to read a bed instead)");
+    }
+    s.read("insertion_solid_fraction", p.insertion_solid_fraction);
+    // Random sequential insertion jams near 0.38; 0.4 leaves no room for a dilute start.
+    s.check("insertion_solid_fraction",
+            p.insertion_solid_fraction > 0.0 && p.insertion_solid_fraction <= 0.4,
+            rangeMessage("a solid fraction in (0, 0.4]", p.insertion_solid_fraction));
+    s.read("initial_speed", p.initial_speed);
+    s.check("initial_speed", p.initial_speed >= 0.0,
+            rangeMessage("a speed >= 0 [m/s]", p.initial_speed));
+}
+
+void readSimulation(Section& s, SimulationConfig& c) {
+    s.read("gravity", c.gravity);
+    s.read("dt", c.dt);
+    s.check("dt", !c.dt || *c.dt > 0.0, rangeMessage("a time step > 0 [s]", c.dt.value_or(0)));
+    s.read("dt_fraction", c.dt_fraction);
+    s.check("dt_fraction", !(s.has("dt") && s.has("dt_fraction")),
+            "give either 'dt' (a fixed step) or 'dt_fraction' (of the Rayleigh time), not both");
+    s.check("dt_fraction", c.dt_fraction > 0.0 && c.dt_fraction <= 1.0,
+            rangeMessage("a fraction of the Rayleigh time in (0, 1]", c.dt_fraction));
+    long long threads = c.threads;
+    s.read("threads", threads, 0, 4096);
+    c.threads = static_cast<int>(threads);
+    s.read("neighbor_skin", c.neighbor_skin);
+    s.check("neighbor_skin", !c.neighbor_skin || *c.neighbor_skin > 0.0,
+            rangeMessage("a skin > 0 [m]", c.neighbor_skin.value_or(0)));
+}
+
+void readSettle(Section& s, SettleConfig& c) {
+    s.read("max_time", c.max_time);
+    s.check("max_time", c.max_time > 0.0, rangeMessage("a time > 0 [s]", c.max_time));
+    s.read("kinetic_energy_per_particle", c.kinetic_energy_per_particle);
+    s.check("kinetic_energy_per_particle", c.kinetic_energy_per_particle > 0.0,
+            rangeMessage("an energy > 0 [J]", c.kinetic_energy_per_particle));
+    s.read("min_time", c.min_time);
+    s.check("min_time", c.min_time >= 0.0 && c.min_time <= c.max_time,
+            fmt::format("expected a time in [0, max_time = {}] [s], got {}",
+                        formatShortest(c.max_time), formatShortest(c.min_time)));
+    s.read("check_interval", c.check_interval);
+    s.check("check_interval", c.check_interval > 0.0,
+            rangeMessage("an interval > 0 [s]", c.check_interval));
+}
+
+void readSimulate(Section& s, SimulateConfig& c) {
+    s.read("duration", c.duration);
+    s.check("duration", c.duration > 0.0, rangeMessage("a duration > 0 [s]", c.duration));
+}
+
+void checkAscending(const Section& s, std::string_view key, const std::vector<double>& values,
+                    double min, bool strict_min, std::string_view unit) {
+    for (std::size_t k = 0; k < values.size(); ++k) {
+        const bool above = strict_min ? values[k] > min : values[k] >= min;
+        s.check(key, above,
+                fmt::format("expected values {} {} {}, got {} at index {}", strict_min ? ">" : ">=",
+                            formatShortest(min), unit, formatShortest(values[k]), k));
+        s.check(key, k == 0 || values[k] > values[k - 1],
+                fmt::format("expected strictly ascending values, but {} at index {} follows {}",
+                            formatShortest(values[k]), k, formatShortest(values[k - 1])));
+    }
+}
+
+void readCompress(Section& s, CompressConfig& c) {
+    s.read("plate_speed", c.plate_speed);
+    s.check("plate_speed", c.plate_speed > 0.0,
+            rangeMessage("a speed > 0 [m/s] (the plate moves down)", c.plate_speed));
+    s.read("target_pressures", c.target_pressures);
+    s.check("target_pressures", !c.target_pressures.empty(),
+            "expected at least one target pressure [Pa]");
+    checkAscending(s, "target_pressures", c.target_pressures, 0.0, true, "[Pa]");
+    s.read("stop_at_targets", c.stop_at_targets);
+    s.read("relax_time", c.relax_time);
+    s.check("relax_time", c.relax_time >= 0.0, rangeMessage("a time >= 0 [s]", c.relax_time));
+    s.check("relax_time", c.relax_time == 0.0 || c.stop_at_targets,
+            "a relaxation needs the plate to stop: set 'compress.stop_at_targets = true'");
+    s.read("start_gap", c.start_gap);
+    s.check("start_gap", c.start_gap >= 0.0, rangeMessage("a gap >= 0 [m]", c.start_gap));
+    s.read("record_interval", c.record_interval);
+    s.check("record_interval", c.record_interval > 0.0,
+            rangeMessage("an interval > 0 [s]", c.record_interval));
+}
+
+void readHeat(Section& s, HeatConfig& c) {
+    s.read("coupled", c.coupled);
+    long long every = c.every_n_steps;
+    s.read("every_n_steps", every, 1, 1000000000);
+    c.every_n_steps = static_cast<int>(every);
+    s.read("model", c.model, model_names);
+    s.read("contact_radius", c.contact_radius, contact_radius_names);
+    s.read("solver", c.solver, solver_names);
+    s.read("scheme", c.scheme, scheme_names);
+    s.read("lambda", c.lambda);
+    s.check("lambda", !c.lambda || c.model == ConductanceModel::KianiJalali,
+            "'lambda' is a parameter of model = \"kiani-jalali\" only");
+    s.check("lambda", !c.lambda || *c.lambda < 0.0,
+            rangeMessage("lambda < 0 (paper: -0.6846)", c.lambda.value_or(0)));
+    s.read("beta", c.beta);
+    s.check("beta",
+            !c.beta || c.model == ConductanceModel::ArgentoBouvard ||
+                c.model == ConductanceModel::Ott,
+            "'beta' is a parameter of model = \"argento-bouvard\" or \"ott\" only");
+    s.check("beta", !c.beta || *c.beta > 0.0,
+            rangeMessage("beta > 0 (argento-bouvard 0.899, ott 0.952)", c.beta.value_or(0)));
+    const std::array<std::pair<std::string_view, double*>, 3> temperatures{{
+        {"bottom_temperature", &c.bottom_temperature},
+        {"top_temperature", &c.top_temperature},
+        {"initial_temperature", &c.initial_temperature},
+    }};
+    for (const auto& [key, value] : temperatures) {
+        s.read(key, *value);
+        s.check(key, *value > 0.0, rangeMessage("an absolute temperature > 0 [K]", *value));
+    }
+    s.read("duration", c.duration);
+    s.check("duration", c.duration > 0.0, rangeMessage("a duration > 0 [s]", c.duration));
+    s.read("dt", c.dt);
+    s.check("dt", c.dt > 0.0, rangeMessage("a heat step > 0 [s]", c.dt));
+    s.read("profile_times", c.profile_times);
+    checkAscending(s, "profile_times", c.profile_times, 0.0, false, "[s]");
+    s.check("profile_times", c.profile_times.empty() || c.profile_times.back() <= c.duration,
+            fmt::format("expected times <= heat.duration = {} [s], got {}",
+                        formatShortest(c.duration),
+                        formatShortest(c.profile_times.empty() ? 0.0 : c.profile_times.back())));
+    long long bins = c.bins;
+    s.read("bins", bins, 1, 1000000);
+    c.bins = static_cast<int>(bins);
+    s.read("probe_interval", c.probe_interval);
+    s.check("probe_interval", c.probe_interval > 0.0,
+            rangeMessage("an interval > 0 [s]", c.probe_interval));
+}
+
+void readOutput(Section& s, OutputConfig& c) {
+    std::string dir = c.dir.string();
+    s.read("dir", dir);
+    s.check("dir", !dir.empty(), "expected a folder name, got an empty string");
+    c.dir = dir;
+    s.read("vtk", c.vtk);
+    s.read("vtk_interval", c.vtk_interval);
+    s.check("vtk_interval", c.vtk_interval > 0.0,
+            rangeMessage("an interval > 0 [s]", c.vtk_interval));
+    s.read("progress_interval", c.progress_interval);
+    s.check("progress_interval", c.progress_interval > 0.0,
+            rangeMessage("an interval > 0 [s]", c.progress_interval));
+    s.read("checkpoint_interval", c.checkpoint_interval);
+    s.check("checkpoint_interval", c.checkpoint_interval > 0.0,
+            rangeMessage("an interval > 0 [s]", c.checkpoint_interval));
+}
+
+/// Checks that need several sections.
+void checkAcrossSections(const CaseConfig& c, Section& container, Section& particles,
+                         Section& compress, Section& heat) {
+    const bool cylinder = c.container.type == ContainerType::Cylinder;
+    if (!c.particles.file) {
+        particles.check("count", cylinder,
+                        "random insertion fills a cylinder: set container.type = \"cylinder\" "
+                        "or give 'particles.file'");
+        particles.check("radius", c.particles.radius < c.container.radius,
+                        fmt::format("a sphere of radius {} m does not fit in the cylinder of "
+                                    "radius {} m (container.radius)",
+                                    formatShortest(c.particles.radius),
+                                    formatShortest(c.container.radius)));
+        // The insertion region must fit below the container's top (SPEC section 4).
+        const double area = std::numbers::pi * c.container.radius * c.container.radius;
+        const double needed = static_cast<double>(c.particles.count) *
+                              sphereVolume(c.particles.radius) /
+                              (c.particles.insertion_solid_fraction * area);
+        particles.check("count", needed <= c.container.height,
+                        fmt::format("{} spheres of radius {} m at insertion_solid_fraction {} "
+                                    "need a cylinder {} m tall; container.height is {} m. Raise "
+                                    "container.height or lower the count",
+                                    c.particles.count, formatShortest(c.particles.radius),
+                                    formatShortest(c.particles.insertion_solid_fraction),
+                                    fmt::format("{:.3g}", needed),
+                                    formatShortest(c.container.height)));
+    }
+    if (c.compress) {
+        compress.check("plate_speed", cylinder,
+                       "the compress stage moves the cylinder's top plate: set container.type = "
+                       "\"cylinder\"");
+    }
+    if (c.heat) {
+        heat.check("bottom_temperature", cylinder,
+                   "the heat stage needs the bottom wall and top plate: set container.type = "
+                   "\"cylinder\"");
+    }
+    container.check("plate_z", !c.container.plate_z || c.particles.file,
+                    "'plate_z' places the plate over an imported bed: give 'particles.file' too "
+                    "(tdem places the plate itself over beds it inserts)");
+}
+
+CaseConfig parseTable(const toml::table& root, const std::string& file,
+                      const std::filesystem::path& base_dir) {
+    CaseConfig config;
+    config.source = file;
+    const std::vector<std::string> sections{"material", "wall_material", "container", "particles",
+                                            "simulation", "settle",       "simulate",  "compress",
+                                            "heat",       "output"};
+    for (auto&& [key, node] : root) {
+        const int line = static_cast<int>(key.source().begin.line);
+        if (std::find(sections.begin(), sections.end(), key.str()) == sections.end()) {
+            throw Error(ErrorContext{file, line, std::string(key.str())},
+                        node.is_table()
+                            ? unknownNameMessage("section", key.str(), sections)
+                            : fmt::format("a key outside any section; keys belong in a [section]. "
+                                          "{}",
+                                          unknownNameMessage("section", key.str(), sections)));
+        }
+        if (!node.is_table()) {
+            throw Error(ErrorContext{file, line, std::string(key.str())},
+                        fmt::format("expected a table [{}], got {}", key.str(), typeName(node)));
+        }
+    }
+    const auto section = [&](std::string_view name) {
+        return Section(root.get_as<toml::table>(name), std::string(name), file);
+    };
+    Section material = section("material");
+    readMaterial(material, config.material);
+    Section wall_material = section("wall_material");
+    if (wall_material.present()) {
+        config.wall_material = config.material;
+        readMaterial(wall_material, *config.wall_material);
+    }
+    Section container = section("container");
+    readContainer(container, config.container);
+    Section particles = section("particles");
+    readParticles(particles, config.particles, base_dir);
+    Section simulation = section("simulation");
+    readSimulation(simulation, config.simulation);
+    Section settle = section("settle");
+    if (settle.present()) {
+        readSettle(settle, config.settle.emplace());
+    }
+    Section simulate = section("simulate");
+    if (simulate.present()) {
+        readSimulate(simulate, config.simulate.emplace());
+    }
+    Section compress = section("compress");
+    if (compress.present()) {
+        readCompress(compress, config.compress.emplace());
+    }
+    Section heat = section("heat");
+    if (heat.present()) {
+        readHeat(heat, config.heat.emplace());
+    }
+    Section output = section("output");
+    readOutput(output, config.output);
+    for (const Section* s : {&material, &wall_material, &container, &particles, &simulation,
+                             &settle, &simulate, &compress, &heat, &output}) {
+        s->finish();
+    }
+    checkAcrossSections(config, container, particles, compress, heat);
+    return config;
+}
+
+// The built-in default case; cases/small.toml holds the same text (CaseFileTest keeps them equal).
+constexpr std::string_view default_case_toml = R"(# tdem's small case: the paper's study (Kiani-Oshtorjani & Jalali 2019) on a bed small enough
+# to run in a minute or two on 2 cores. `tdem` with no arguments runs exactly this case.
+#
+# What is scaled, and why the physics is kept:
+# - 500 spheres of the paper's radius in a cylinder of radius 15 mm (7.5 radii, paper: 15): a
+#   bed about 4 cm tall instead of 14 cm.
+# - Young's modulus 5e9 Pa instead of 5e10 (10x softer). The Rayleigh time scales as E^-1/2, so
+#   the time step is 3.2x longer. Hertz contacts depend on load only through p/E*: the target
+#   pressures are divided by the same factor 10, so every saved bed has the paper's overlaps
+#   delta/R, contact radii a/R (a/R ~ (p/E)^(1/3)) and hence the same conductances k = 2.07
+#   kappa a and thermal time scales. Compare with the paper at p_paper = 10 p.
+# - The lowest scaled target (2800 Pa) stays above the bed's own weight (rho g H phi ~ 600 Pa),
+#   as the paper's (28000 Pa vs ~2000 Pa) does, so the plate, not gravity, sets the load.
+# - The plate still moves at 4 mm/s: quasi-static, as the elastic wave speed sqrt(E/rho) is
+#   1400 m/s.
+
+[material]
+density = 2500.0
+youngs_modulus = 5.0e9
+poisson_ratio = 0.2
+restitution = 0.865
+friction = 0.3
+conductivity = 205.0
+heat_capacity = 900.0
+
+[container]
+type = "cylinder"
+radius = 0.015
+height = 0.10
+
+[particles]
+count = 500
+radius = 0.002
+seed = 1
+
+[simulation]
+gravity = [0.0, 0.0, -9.81]
+dt_fraction = 0.2
+
+[settle]
+max_time = 1.0
+min_time = 0.1
+kinetic_energy_per_particle = 1.0e-9
+
+[compress]
+plate_speed = 0.004
+target_pressures = [0.028e5, 1.6e5, 8.0e5, 15.5e5, 40.5e5]  # the paper's / 10, see above
+
+[heat]
+model = "kiani-jalali"
+contact_radius = "geometric"
+solver = "explicit"
+bottom_temperature = 500.0
+top_temperature = 400.0
+initial_temperature = 300.0
+duration = 300.0          # the 4 cm bed relaxes over tens of seconds (L^2 scaling)
+dt = 0.05
+profile_times = [5.0, 15.0, 50.0, 150.0]
+
+[output]
+dir = "tdem-out"
+)";
+
+std::string quoted(std::string_view text) {
+    std::string out = "\"";
+    for (const char c : text) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+        } else if (static_cast<unsigned char>(c) < 0x20) {
+            out += fmt::format("\\u{:04X}", static_cast<unsigned>(c));
+        } else {
+            out += c;
+        }
+    }
+    return out + "\"";
+}
+
+std::string tomlNumber(double value) {
+    std::string text = formatShortest(value);
+    // "2500" would read back as an integer; keep floats looking like floats.
+    if (text.find_first_of(".eEn") == std::string::npos) {
+        text += ".0";
+    }
+    return text;
+}
+
+std::string tomlArray(const std::vector<double>& values) {
+    std::string out = "[";
+    for (std::size_t k = 0; k < values.size(); ++k) {
+        out += (k ? ", " : "") + tomlNumber(values[k]);
+    }
+    return out + "]";
+}
+
+class TomlWriter {
+public:
+    void section(std::string_view name) { m_out += fmt::format("{}[{}]\n", m_out.empty() ? "" : "\n", name); }
+    void number(std::string_view key, double value) { line(key, tomlNumber(value)); }
+    void number(std::string_view key, const std::optional<double>& value,
+                std::string_view absent) {
+        if (value) {
+            number(key, *value);
+        } else {
+            m_out += fmt::format("# {} not set: {}\n", key, absent);
+        }
+    }
+    void integer(std::string_view key, long long value) { line(key, fmt::format("{}", value)); }
+    void boolean(std::string_view key, bool value) { line(key, value ? "true" : "false"); }
+    void string(std::string_view key, std::string_view value) { line(key, quoted(value)); }
+    void array(std::string_view key, const std::vector<double>& values) {
+        line(key, tomlArray(values));
+    }
+    void material(const Material& m) {
+        number("density", m.density);
+        number("youngs_modulus", m.youngs_modulus);
+        number("poisson_ratio", m.poisson_ratio);
+        number("restitution", m.restitution);
+        number("friction", m.friction);
+        number("conductivity", m.conductivity);
+        number("heat_capacity", m.heat_capacity);
+    }
+    std::string text() && { return std::move(m_out); }
+
+private:
+    void line(std::string_view key, std::string_view value) {
+        m_out += fmt::format("{} = {}\n", key, value);
+    }
+    std::string m_out;
+};
+
+} // namespace
+
+std::string_view toString(ContainerType type) noexcept { return nameOf(container_names, type); }
+std::string_view toString(ConductanceModel model) noexcept { return nameOf(model_names, model); }
+std::string_view toString(ContactRadiusModel model) noexcept {
+    return nameOf(contact_radius_names, model);
+}
+std::string_view toString(HeatSolverKind solver) noexcept { return nameOf(solver_names, solver); }
+std::string_view toString(ImplicitScheme scheme) noexcept { return nameOf(scheme_names, scheme); }
+
+CaseConfig parseCaseString(std::string_view toml_text, const std::string& source_name,
+                           const std::filesystem::path& base_dir) {
+    toml::table root;
+    try {
+        root = toml::parse(toml_text, source_name);
+    } catch (const toml::parse_error& e) {
+        const auto& where = e.source().begin;
+        throw Error(ErrorContext{source_name, static_cast<int>(where.line), ""},
+                    fmt::format("TOML syntax error at column {}: {}", where.column,
+                                e.description()));
+    }
+    return parseTable(root, source_name, base_dir);
+}
+
+CaseConfig loadCaseFile(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+        throw Error(ErrorContext{file.string(), 0, ""}, "cannot open the case file for reading");
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) {
+        throw Error(ErrorContext{file.string(), 0, ""}, "cannot read the case file");
+    }
+    return parseCaseString(text.str(), file.string(), file.parent_path());
+}
+
+std::string_view defaultCaseToml() { return default_case_toml; }
+
+CaseConfig defaultCase() { return parseCaseString(default_case_toml, "<built-in default case>"); }
+
+std::string toToml(const CaseConfig& c) {
+    TomlWriter w;
+    w.section("material");
+    w.material(c.material);
+    if (c.wall_material) {
+        w.section("wall_material");
+        w.material(*c.wall_material);
+    }
+    w.section("container");
+    w.string("type", toString(c.container.type));
+    w.number("radius", c.container.radius);
+    w.number("height", c.container.height);
+    w.number("plate_z", c.container.plate_z, "no plate until compress places one");
+    w.section("particles");
+    if (c.particles.file) {
+        w.string("file", c.particles.file->string());
+    } else {
+        w.integer("count", static_cast<long long>(c.particles.count));
+        w.number("radius", c.particles.radius);
+        w.number("insertion_solid_fraction", c.particles.insertion_solid_fraction);
+        w.number("initial_speed", c.particles.initial_speed);
+    }
+    w.integer("seed", static_cast<long long>(c.particles.seed));
+    w.section("simulation");
+    w.array("gravity", {c.simulation.gravity.x, c.simulation.gravity.y, c.simulation.gravity.z});
+    if (c.simulation.dt) {
+        w.number("dt", *c.simulation.dt);
+    } else {
+        w.number("dt_fraction", c.simulation.dt_fraction);
+    }
+    w.integer("threads", c.simulation.threads);
+    w.number("neighbor_skin", c.simulation.neighbor_skin, "0.1 particle diameters");
+    if (c.settle) {
+        w.section("settle");
+        w.number("max_time", c.settle->max_time);
+        w.number("kinetic_energy_per_particle", c.settle->kinetic_energy_per_particle);
+        w.number("min_time", c.settle->min_time);
+        w.number("check_interval", c.settle->check_interval);
+    }
+    if (c.simulate) {
+        w.section("simulate");
+        w.number("duration", c.simulate->duration);
+    }
+    if (c.compress) {
+        w.section("compress");
+        w.number("plate_speed", c.compress->plate_speed);
+        w.array("target_pressures", c.compress->target_pressures);
+        w.boolean("stop_at_targets", c.compress->stop_at_targets);
+        w.number("relax_time", c.compress->relax_time);
+        w.number("start_gap", c.compress->start_gap);
+        w.number("record_interval", c.compress->record_interval);
+    }
+    if (c.heat) {
+        const HeatConfig& h = *c.heat;
+        w.section("heat");
+        w.boolean("coupled", h.coupled);
+        w.integer("every_n_steps", h.every_n_steps);
+        w.string("model", toString(h.model));
+        w.string("contact_radius", toString(h.contact_radius));
+        w.string("solver", toString(h.solver));
+        w.string("scheme", toString(h.scheme));
+        if (h.model == ConductanceModel::KianiJalali) {
+            w.number("lambda", h.lambda, "-0.6846");
+        } else if (h.model != ConductanceModel::BatchelorOBrien) {
+            w.number("beta", h.beta, "the model's default");
+        }
+        w.number("bottom_temperature", h.bottom_temperature);
+        w.number("top_temperature", h.top_temperature);
+        w.number("initial_temperature", h.initial_temperature);
+        w.number("duration", h.duration);
+        w.number("dt", h.dt);
+        w.array("profile_times", h.profile_times);
+        w.integer("bins", h.bins);
+        w.number("probe_interval", h.probe_interval);
+    }
+    w.section("output");
+    w.string("dir", c.output.dir.string());
+    w.boolean("vtk", c.output.vtk);
+    w.number("vtk_interval", c.output.vtk_interval);
+    w.number("progress_interval", c.output.progress_interval);
+    w.number("checkpoint_interval", c.output.checkpoint_interval);
+    return std::move(w).text();
+}
+
+} // namespace tdem

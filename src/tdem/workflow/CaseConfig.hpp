@@ -1,0 +1,176 @@
+#pragma once
+
+// The whole case file as typed structs (SPEC section 7). TOML is read only in io/CaseFile; past it
+// everything is these structs. Each field is one case-file key: the section is the struct, the key
+// is the field name, the default is the initialiser (the paper's study unless said otherwise), the
+// unit is in the comment. docs/case-file.md lists the same keys for users: keep the two in step.
+//
+// A stage runs when its section is present (std::optional engaged), in the order settle, simulate,
+// compress, heat.
+
+#include "tdem/core/Material.hpp"
+#include "tdem/core/Vec3.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+namespace tdem {
+
+/// [container] type: what holds the particles.
+enum class ContainerType {
+    Cylinder, ///< "cylinder": bottom plane z = 0, vertical cylinder on the z axis, top plate
+    None,     ///< "none": free space (no walls; no compress stage possible)
+};
+
+/// [heat] model: the contact conductance law (SPEC section 5 table).
+enum class ConductanceModel {
+    KianiJalali,     ///< "kiani-jalali": pipe model, Eqs. 17, 36, 37 (default)
+    BatchelorOBrien, ///< "batchelor-obrien": Eq. 34
+    ArgentoBouvard,  ///< "argento-bouvard": Eq. 35 with beta = 0.899
+    Ott,             ///< "ott": Eq. 35 with beta = 0.952
+};
+
+/// [heat] contact_radius: how the contact radius a follows from the overlap.
+enum class ContactRadiusModel {
+    Geometric, ///< "geometric": a = sqrt(2 R* delta), the overlap circle (paper's choice)
+    Hertz,     ///< "hertz": a = sqrt(R* delta), the static Hertz contact radius
+};
+
+/// [heat] solver: how temperatures are advanced.
+enum class HeatSolverKind {
+    Explicit, ///< "explicit": forward Euler, dt checked against min_i C_i / sum_j k_ij
+    Implicit, ///< "implicit": sparse SPD solve each step (scheme below), any dt
+    Steady,   ///< "steady": solve the conductance network for the steady state only
+};
+
+/// [heat] scheme: the implicit time discretisation.
+enum class ImplicitScheme {
+    BackwardEuler, ///< "backward-euler": first order, L-stable (no oscillation at large dt)
+    CrankNicolson, ///< "crank-nicolson": second order, may ring at dt >> C/k
+};
+
+/// [container]
+struct ContainerConfig {
+    ContainerType type = ContainerType::Cylinder; ///< "cylinder" | "none"
+    double radius = 0.0305;                       ///< cylinder inner radius Rc [m]
+    double height = 0.40; ///< cylinder height [m]: top of the insertion region and of the plate
+    /// Top plate height for an imported bed [m]; tdem's own beds carry it in their state. Absent:
+    /// no plate until the compress stage places one above the highest particle.
+    std::optional<double> plate_z;
+};
+
+/// [particles]: either random insertion (count, radius, seed) or a file.
+struct ParticlesConfig {
+    std::size_t count = 7500; ///< number of spheres inserted at random, > 0 unless `file` is set
+    double radius = 0.002;    ///< sphere radius [m]
+    std::uint64_t seed = 1;   ///< RNG seed for insertion and initial velocities (reproducible)
+    /// Bed to read instead of inserting: CSV or LIGGGHTS/LAMMPS text dump (format from the
+    /// content). Stored resolved against the case file's folder.
+    std::optional<std::filesystem::path> file;
+    /// Solid fraction of the insertion region [-], (0, 0.5]: spheres are placed without overlap
+    /// in the lowest part of the cylinder of height count * V / (fraction * pi Rc^2), which must
+    /// fit in container.height. Low values give a dilute start (SPEC section 4).
+    double insertion_solid_fraction = 0.3;
+    /// Magnitude of a random initial velocity (uniform direction) [m/s]; 0 = start at rest.
+    double initial_speed = 0.0;
+};
+
+/// [simulation]: the DEM integrator, shared by all mechanical stages.
+struct SimulationConfig {
+    Vec3 gravity{0.0, 0.0, -9.81}; ///< gravitational acceleration [m/s^2]
+    /// Fixed mechanical time step [s]; absent: dt = dt_fraction * Rayleigh time (smallest sphere).
+    std::optional<double> dt;
+    double dt_fraction = 0.2; ///< dt as a fraction of the Rayleigh time [-], (0, 1]; warn > 0.3
+    int threads = 0;          ///< OpenMP threads, 0 = the OpenMP default; `-j` overrides
+    /// Verlet-list skin [m]: the list is rebuilt when a sphere has moved half of it. Absent:
+    /// 0.1 particle diameters (0.2 * the largest radius), LIGGGHTS' usual choice for granular beds.
+    std::optional<double> neighbor_skin;
+};
+
+/// [settle]: stage — let the inserted spheres fall and come to rest.
+struct SettleConfig {
+    double max_time = 1.0; ///< simulated time after which settling stops regardless [s]
+    /// Settled when the kinetic energy per particle (translation + rotation) falls below this [J].
+    double kinetic_energy_per_particle = 1.0e-9;
+    /// No check before this simulated time [s]: inserted spheres start (nearly) at rest.
+    double min_time = 0.1;
+    double check_interval = 0.001; ///< simulated time between kinetic-energy checks [s]
+};
+
+/// [simulate]: stage — plain DEM for a fixed duration (e.g. collisions, or more settling).
+struct SimulateConfig {
+    double duration = 0.01; ///< simulated time [s]
+};
+
+/// [compress]: stage — move the top plate down and save the bed at each target pressure.
+struct CompressConfig {
+    double plate_speed = 0.004; ///< plate speed, downwards [m/s]
+    /// Plate pressures p = F / (pi Rc^2) at which the bed is saved [Pa]; strictly ascending, > 0.
+    std::vector<double> target_pressures{0.28e5, 16e5, 80e5, 155e5, 405e5};
+    /// true: the plate stops at each target, the bed relaxes for relax_time with the plate fixed,
+    /// then the bed is saved and the plate moves on. false (the paper): the plate never stops and
+    /// the bed is saved on the fly.
+    bool stop_at_targets = false;
+    double relax_time = 0.0; ///< plate-fixed relaxation before saving [s]; needs stop_at_targets
+    /// Gap between the plate and the top of the highest sphere when the stage starts [m].
+    double start_gap = 0.0;
+    double record_interval = 1.0e-4; ///< simulated time between plate.csv rows [s]
+};
+
+/// [heat]: stage — conduction through the bed (SPEC section 5).
+struct HeatConfig {
+    /// false: heat each saved (static) bed after the DEM stages. true: advance temperatures during
+    /// the DEM stages from the current contacts (every_n_steps), instead of a separate stage.
+    bool coupled = false;
+    int every_n_steps = 10; ///< coupled: one heat step per this many mechanical steps, >= 1
+    ConductanceModel model = ConductanceModel::KianiJalali;
+    ContactRadiusModel contact_radius = ContactRadiusModel::Geometric;
+    HeatSolverKind solver = HeatSolverKind::Explicit;
+    ImplicitScheme scheme = ImplicitScheme::BackwardEuler; ///< implicit solver only
+    /// kiani-jalali lambda [-], < 0; absent: -0.6846 (paper). Only with model = "kiani-jalali".
+    std::optional<double> lambda;
+    /// argento-bouvard / ott beta [-], > 0; absent: 0.899 / 0.952. Only with those models.
+    std::optional<double> beta;
+    double bottom_temperature = 500.0;  ///< bottom wall (z = 0), isothermal [K]
+    double top_temperature = 400.0;     ///< top plate, isothermal [K]
+    double initial_temperature = 300.0; ///< all particles at the start [K]
+    double duration = 2000.0;           ///< simulated heating time [s] (not used by "steady")
+    /// Heat step [s]; explicit: must be below the stability bound (checked). Coupled mode uses
+    /// every_n_steps * mechanical dt instead.
+    double dt = 0.05;
+    /// Times at which profile.csv rows are written [s]: ascending, in [0, duration].
+    std::vector<double> profile_times{10.0, 50.0, 200.0, 1000.0};
+    int bins = 20;               ///< height bins between bottom wall and plate, >= 1
+    double probe_interval = 1.0; ///< simulated time between probe.csv rows [s]
+};
+
+/// [output]
+struct OutputConfig {
+    std::filesystem::path dir = "tdem-out"; ///< output folder (relative to the working dir); -o
+    bool vtk = false;                       ///< write ParaView .vtp frames and a .pvd per stage
+    double vtk_interval = 0.01; ///< simulated time between frames in DEM stages [s]; heat: per
+                                ///< profile time
+    double progress_interval = 5.0;     ///< wall-clock seconds between progress lines
+    double checkpoint_interval = 600.0; ///< wall-clock seconds between checkpoints (--resume)
+};
+
+/// One case: everything a run needs.
+struct CaseConfig {
+    std::filesystem::path source; ///< the case file, or "<built-in default case>"
+    Material material;            ///< [material]: the particles (all SI, see Material)
+    /// [wall_material]: the walls' material, same keys as [material]; absent: the particles'.
+    std::optional<Material> wall_material;
+    ContainerConfig container;
+    ParticlesConfig particles;
+    SimulationConfig simulation;
+    std::optional<SettleConfig> settle;
+    std::optional<SimulateConfig> simulate;
+    std::optional<CompressConfig> compress;
+    std::optional<HeatConfig> heat;
+    OutputConfig output;
+};
+
+} // namespace tdem
