@@ -1,0 +1,491 @@
+#include "tdem/io/ParticleFile.hpp"
+
+#include "tdem/core/Error.hpp"
+#include "tdem/io/AtomicFile.hpp"
+#include "tdem/io/Numbers.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <unordered_map>
+
+namespace tdem {
+namespace {
+
+/// What a column of a particle file means.
+enum class Field { Id, X, Y, Z, Radius, Diameter, Vx, Vy, Vz, Wx, Wy, Wz, Temperature, Ignored };
+
+struct Line {
+    std::string_view text;
+    int number = 0; ///< 1-based
+};
+
+std::vector<Line> splitLines(std::string_view text) {
+    std::vector<Line> lines;
+    int number = 1;
+    while (!text.empty()) {
+        const std::size_t end = text.find('\n');
+        lines.push_back({text.substr(0, end), number++});
+        if (end == std::string_view::npos) {
+            break;
+        }
+        text.remove_prefix(end + 1);
+    }
+    return lines;
+}
+
+std::vector<std::string_view> splitFields(std::string_view text, bool csv) {
+    std::vector<std::string_view> fields;
+    if (csv) {
+        while (true) {
+            const std::size_t comma = text.find(',');
+            fields.push_back(trimBlanks(text.substr(0, comma)));
+            if (comma == std::string_view::npos) {
+                break;
+            }
+            text.remove_prefix(comma + 1);
+        }
+        return fields;
+    }
+    std::size_t k = 0;
+    while (k < text.size()) {
+        const std::size_t start = text.find_first_not_of(" \t\r", k);
+        if (start == std::string_view::npos) {
+            break;
+        }
+        const std::size_t end = std::min(text.find_first_of(" \t\r", start), text.size());
+        fields.push_back(text.substr(start, end - start));
+        k = end;
+    }
+    return fields;
+}
+
+bool isBlank(std::string_view text) { return trimBlanks(text).empty(); }
+
+/// The columns of a file, mapped to fields, and the checks on the set of names.
+struct Layout {
+    std::vector<Field> fields;
+    std::vector<std::string> names;
+    bool has(Field f) const { return std::find(fields.begin(), fields.end(), f) != fields.end(); }
+};
+
+std::optional<Field> csvField(std::string_view name) {
+    static const std::unordered_map<std::string_view, Field> fields{
+        {"id", Field::Id},   {"x", Field::X},   {"y", Field::Y},
+        {"z", Field::Z},     {"radius", Field::Radius}, {"vx", Field::Vx},
+        {"vy", Field::Vy},   {"vz", Field::Vz}, {"wx", Field::Wx},
+        {"wy", Field::Wy},   {"wz", Field::Wz}, {"temperature", Field::Temperature}};
+    const auto it = fields.find(name);
+    return it == fields.end() ? std::nullopt : std::optional(it->second);
+}
+
+std::optional<Field> dumpField(std::string_view name) {
+    static const std::unordered_map<std::string_view, Field> fields{
+        {"id", Field::Id},
+        {"x", Field::X},
+        {"y", Field::Y},
+        {"z", Field::Z},
+        {"xu", Field::X},
+        {"yu", Field::Y},
+        {"zu", Field::Z},
+        {"radius", Field::Radius},
+        {"diameter", Field::Diameter},
+        {"vx", Field::Vx},
+        {"vy", Field::Vy},
+        {"vz", Field::Vz},
+        {"omegax", Field::Wx},
+        {"omegay", Field::Wy},
+        {"omegaz", Field::Wz},
+        {"wx", Field::Wx},
+        {"wy", Field::Wy},
+        {"wz", Field::Wz},
+        {"temperature", Field::Temperature},
+        {"f_Temp", Field::Temperature},
+        {"f_Temp[0]", Field::Temperature}};
+    const auto it = fields.find(name);
+    return it == fields.end() ? std::nullopt : std::optional(it->second);
+}
+
+Layout makeLayout(const std::vector<std::string_view>& names, ParticleFileFormat format,
+                  const std::string& source, int line, ParticleFileContents& out) {
+    const bool csv = format == ParticleFileFormat::Csv;
+    const auto fail = [&](const std::string& message) {
+        throw Error(ErrorContext{source, line, ""}, message);
+    };
+    Layout layout;
+    std::vector<std::string> unknown;
+    for (const std::string_view name : names) {
+        if (name.empty()) {
+            fail("empty column name in the header");
+        }
+        if (!csv && (name == "xs" || name == "ys" || name == "zs" || name == "xsu" ||
+                     name == "ysu" || name == "zsu")) {
+            fail(fmt::format("scaled coordinates ('{}') are not supported: dump x y z instead",
+                             name));
+        }
+        const std::optional<Field> field = csv ? csvField(name) : dumpField(name);
+        if (!field) {
+            if (csv) {
+                unknown.emplace_back(name);
+            } else {
+                out.ignored_columns.emplace_back(name);
+            }
+        }
+        const Field f = field.value_or(Field::Ignored);
+        if (f != Field::Ignored && layout.has(f)) {
+            const auto first = std::find(layout.fields.begin(), layout.fields.end(), f);
+            fail(fmt::format("columns '{}' and '{}' give the same quantity",
+                             layout.names[first - layout.fields.begin()], name));
+        }
+        layout.fields.push_back(f);
+        layout.names.emplace_back(name);
+    }
+    if (!unknown.empty()) {
+        fail(fmt::format("unknown column(s) {}; a CSV bed has x, y, z, radius and optionally id, "
+                         "vx, vy, vz, wx, wy, wz, temperature",
+                         fmt::join(unknown, ", ")));
+    }
+    for (const auto& [f, name] : {std::pair{Field::X, "x"}, {Field::Y, "y"}, {Field::Z, "z"}}) {
+        if (!layout.has(f)) {
+            fail(fmt::format("missing column '{}'", name));
+        }
+    }
+    if (layout.has(Field::Radius) && layout.has(Field::Diameter)) {
+        fail("columns 'radius' and 'diameter' both give the size: keep one");
+    }
+    if (!layout.has(Field::Radius) && !layout.has(Field::Diameter)) {
+        fail(csv ? "missing column 'radius'" : "missing column 'radius' (or 'diameter')");
+    }
+    const auto group = [&](Field a, Field b, Field c, std::string_view what) {
+        const int n = layout.has(a) + layout.has(b) + layout.has(c);
+        if (n != 0 && n != 3) {
+            fail(fmt::format("{} needs all three components", what));
+        }
+        return n == 3;
+    };
+    out.has_velocity = group(Field::Vx, Field::Vy, Field::Vz, "velocity (vx, vy, vz)");
+    out.has_angular_velocity =
+        group(Field::Wx, Field::Wy, Field::Wz,
+              csv ? "angular velocity (wx, wy, wz)" : "angular velocity (omegax, omegay, omegaz)");
+    out.has_temperature = layout.has(Field::Temperature);
+    out.has_id = layout.has(Field::Id);
+    return layout;
+}
+
+/// Turns rows into particles, checking every field.
+class RowReader {
+public:
+    RowReader(const Layout& layout, const std::string& source, ParticleFileContents& out)
+        : m_layout(layout), m_source(source), m_out(out) {}
+
+    void add(const Line& line, const std::vector<std::string_view>& fields) {
+        if (fields.size() != m_layout.fields.size()) {
+            throw Error(ErrorContext{m_source, line.number, ""},
+                        fmt::format("expected {} fields ({}), got {}", m_layout.fields.size(),
+                                    fmt::join(m_layout.names, " "), fields.size()));
+        }
+        double values[static_cast<int>(Field::Ignored)] = {};
+        std::uint32_t id = static_cast<std::uint32_t>(m_out.particles.size());
+        for (std::size_t c = 0; c < fields.size(); ++c) {
+            const Field f = m_layout.fields[c];
+            if (f == Field::Ignored) {
+                continue;
+            }
+            const auto fail = [&](const std::string& message) {
+                throw Error(ErrorContext{m_source, line.number, m_layout.names[c]},
+                            fmt::format("column {}: {}", c + 1, message));
+            };
+            if (f == Field::Id) {
+                const std::optional<long long> value = parseInteger(fields[c]);
+                if (!value || *value < 0 || *value > std::numeric_limits<std::uint32_t>::max()) {
+                    fail(fmt::format("expected an integer id in [0, 4294967295], got '{}'",
+                                     fields[c]));
+                }
+                id = static_cast<std::uint32_t>(*value);
+                continue;
+            }
+            const std::optional<double> value = parseDouble(fields[c]);
+            if (!value) {
+                fail(fields[c].empty() ? std::string("expected a number, got an empty field")
+                                       : fmt::format("expected a number, got '{}'", fields[c]));
+            }
+            if (!std::isfinite(*value)) {
+                fail(fmt::format("expected a finite number, got '{}'", fields[c]));
+            }
+            if ((f == Field::Radius || f == Field::Diameter) && !(*value > 0.0)) {
+                fail(fmt::format("expected a {} > 0 [m], got {}",
+                                 f == Field::Radius ? "radius" : "diameter", fields[c]));
+            }
+            if (f == Field::Temperature && !(*value > 0.0)) {
+                fail(fmt::format("expected an absolute temperature > 0 [K], got {}", fields[c]));
+            }
+            values[static_cast<int>(f)] = *value;
+        }
+        if (const auto [it, inserted] = m_id_lines.emplace(id, line.number); !inserted) {
+            throw Error(ErrorContext{m_source, line.number, "id"},
+                        fmt::format("duplicate id {} (first on line {})", id, it->second));
+        }
+        const auto v = [&](Field f) { return values[static_cast<int>(f)]; };
+        const double radius =
+            m_layout.has(Field::Radius) ? v(Field::Radius) : 0.5 * v(Field::Diameter);
+        Particles& p = m_out.particles;
+        const std::size_t k = p.add({v(Field::X), v(Field::Y), v(Field::Z)}, radius, 0,
+                                    v(Field::Temperature));
+        p.id[k] = id;
+        p.velocity[k] = {v(Field::Vx), v(Field::Vy), v(Field::Vz)};
+        p.angular_velocity[k] = {v(Field::Wx), v(Field::Wy), v(Field::Wz)};
+    }
+
+private:
+    const Layout& m_layout;
+    const std::string& m_source;
+    ParticleFileContents& m_out;
+    std::unordered_map<std::uint32_t, int> m_id_lines;
+};
+
+[[noreturn]] void noParticles(const std::string& source, int line) {
+    throw Error(ErrorContext{source, line, ""}, "the file holds no particles");
+}
+
+ParticleFileContents parseCsv(const std::vector<Line>& lines, const std::string& source) {
+    ParticleFileContents out;
+    out.format = ParticleFileFormat::Csv;
+    std::size_t k = 0;
+    const auto skippable = [](std::string_view text) {
+        text = trimBlanks(text);
+        return text.empty() || text.front() == '#';
+    };
+    while (k < lines.size() && skippable(lines[k].text)) {
+        ++k;
+    }
+    if (k == lines.size()) {
+        noParticles(source, 0);
+    }
+    const Layout layout =
+        makeLayout(splitFields(lines[k].text, true), out.format, source, lines[k].number, out);
+    RowReader reader(layout, source, out);
+    for (++k; k < lines.size(); ++k) {
+        if (!skippable(lines[k].text)) {
+            reader.add(lines[k], splitFields(lines[k].text, true));
+        }
+    }
+    if (out.particles.empty()) {
+        noParticles(source, lines.back().number);
+    }
+    return out;
+}
+
+bool isItem(std::string_view text, std::string_view item) {
+    text = trimBlanks(text);
+    return text.substr(0, item.size()) == item;
+}
+
+ParticleFileContents parseDump(const std::vector<Line>& lines, const std::string& source) {
+    ParticleFileContents out;
+    out.format = ParticleFileFormat::LammpsDump;
+    std::size_t k = lines.size();
+    while (k > 0 && trimBlanks(lines[k - 1].text) != "ITEM: TIMESTEP") {
+        --k;
+    }
+    if (k == 0) {
+        throw Error(ErrorContext{source, 1, ""},
+                    "a LAMMPS dump needs an 'ITEM: TIMESTEP' line; none found");
+    }
+    const int snapshot_line = lines[k - 1].number;
+    const auto fail = [&](int line, const std::string& message) {
+        throw Error(ErrorContext{source, line, ""}, message);
+    };
+    const auto next = [&](std::string_view what) -> const Line& {
+        if (k >= lines.size()) {
+            fail(lines.back().number, fmt::format("the file ends where {} should follow; it is "
+                                                  "truncated",
+                                                  what));
+        }
+        return lines[k++];
+    };
+    const auto integer = [&](const Line& line, std::string_view what) {
+        const std::optional<long long> value = parseInteger(line.text);
+        if (!value) {
+            fail(line.number, fmt::format("expected {} (an integer), got '{}'", what,
+                                          trimBlanks(line.text)));
+        }
+        return *value;
+    };
+    out.timestep = integer(next("the timestep"), "the timestep");
+    std::optional<long long> count;
+    int count_line = 0;
+    while (true) {
+        const Line& line = next("'ITEM: ATOMS ...'");
+        if (isItem(line.text, "ITEM: NUMBER OF ATOMS")) {
+            const Line& value = next("the number of atoms");
+            count = integer(value, "the number of atoms");
+            count_line = value.number;
+            if (*count < 0 || *count > std::numeric_limits<std::uint32_t>::max()) {
+                fail(value.number, fmt::format("expected a number of atoms in [0, 4294967295], "
+                                               "got {}",
+                                               *count));
+            }
+        } else if (isItem(line.text, "ITEM: BOX BOUNDS")) {
+            Box box;
+            for (double Vec3::*axis : {&Vec3::x, &Vec3::y, &Vec3::z}) {
+                const Line& bounds = next("the box bounds");
+                const auto fields = splitFields(bounds.text, false);
+                std::optional<double> lo;
+                std::optional<double> hi;
+                if (fields.size() == 2 || fields.size() == 3) {
+                    lo = parseDouble(fields[0]);
+                    hi = parseDouble(fields[1]);
+                }
+                if (!lo || !hi || !std::isfinite(*lo) || !std::isfinite(*hi)) {
+                    fail(bounds.number, fmt::format("expected box bounds 'lo hi' (or 'lo hi "
+                                                    "tilt'), got '{}'",
+                                                    trimBlanks(bounds.text)));
+                }
+                box.lo.*axis = *lo;
+                box.hi.*axis = *hi;
+            }
+            out.box = box;
+        } else if (isItem(line.text, "ITEM: ATOMS")) {
+            if (!count) {
+                fail(line.number, fmt::format("'ITEM: ATOMS' before 'ITEM: NUMBER OF ATOMS' in "
+                                              "the snapshot of line {}",
+                                              snapshot_line));
+            }
+            std::vector<std::string_view> names = splitFields(line.text, false);
+            names.erase(names.begin(), names.begin() + 2);
+            const Layout layout = makeLayout(names, out.format, source, line.number, out);
+            // The declared count is checked against the rows before anything is allocated for it.
+            std::size_t rows = 0;
+            for (std::size_t r = k; r < lines.size(); ++r) {
+                rows += !isBlank(lines[r].text);
+            }
+            if (rows != static_cast<std::size_t>(*count)) {
+                fail(count_line,
+                     fmt::format("the snapshot of line {} declares {} atoms but {} rows follow "
+                                 "'ITEM: ATOMS' (line {}){}",
+                                 snapshot_line, *count, rows, line.number,
+                                 rows < static_cast<std::size_t>(*count)
+                                     ? "; the file is truncated"
+                                     : ""));
+            }
+            if (*count == 0) {
+                noParticles(source, count_line);
+            }
+            RowReader reader(layout, source, out);
+            for (; k < lines.size(); ++k) {
+                if (!isBlank(lines[k].text)) {
+                    reader.add(lines[k], splitFields(lines[k].text, false));
+                }
+            }
+            return out;
+        } else {
+            fail(line.number, fmt::format("expected 'ITEM: NUMBER OF ATOMS', 'ITEM: BOX BOUNDS' "
+                                          "or 'ITEM: ATOMS', got '{}'",
+                                          trimBlanks(line.text)));
+        }
+    }
+}
+
+void appendNumber(fmt::memory_buffer& out, double value, char separator) {
+    fmt::format_to(std::back_inserter(out), "{}{:.17g}", separator, value);
+}
+
+} // namespace
+
+ParticleFileContents parseParticleText(std::string_view text, const std::string& source_name) {
+    const std::vector<Line> lines = splitLines(text);
+    const auto first = std::find_if(lines.begin(), lines.end(),
+                                    [](const Line& line) { return !isBlank(line.text); });
+    if (first != lines.end() && isItem(first->text, "ITEM:")) {
+        return parseDump(lines, source_name);
+    }
+    return parseCsv(lines, source_name);
+}
+
+ParticleFileContents readParticleFile(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+        throw Error(ErrorContext{file.string(), 0, ""}, "cannot open the particle file");
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) {
+        throw Error(ErrorContext{file.string(), 0, ""}, "cannot read the particle file");
+    }
+    return parseParticleText(text.view(), file.string());
+}
+
+std::string particlesToCsv(const Particles& p) {
+    fmt::memory_buffer out;
+    fmt::format_to(std::back_inserter(out), "id,x,y,z,radius,vx,vy,vz,wx,wy,wz,temperature\n");
+    for (std::size_t i = 0; i < p.localCount(); ++i) {
+        fmt::format_to(std::back_inserter(out), "{}", p.id[i]);
+        appendNumber(out, p.position[i].x, ',');
+        appendNumber(out, p.position[i].y, ',');
+        appendNumber(out, p.position[i].z, ',');
+        appendNumber(out, p.radius[i], ',');
+        for (const Vec3* v : {&p.velocity[i], &p.angular_velocity[i]}) {
+            appendNumber(out, v->x, ',');
+            appendNumber(out, v->y, ',');
+            appendNumber(out, v->z, ',');
+        }
+        appendNumber(out, p.temperature[i], ',');
+        out.push_back('\n');
+    }
+    return fmt::to_string(out);
+}
+
+std::string particlesToDump(const Particles& p, long long timestep, const std::optional<Box>& box) {
+    Box bounds;
+    if (box) {
+        bounds = *box;
+    } else if (p.localCount() > 0) {
+        constexpr double inf = std::numeric_limits<double>::infinity();
+        bounds = {{inf, inf, inf}, {-inf, -inf, -inf}};
+        for (std::size_t i = 0; i < p.localCount(); ++i) {
+            const Vec3 r{p.radius[i], p.radius[i], p.radius[i]};
+            const Vec3 lo = p.position[i] - r;
+            const Vec3 hi = p.position[i] + r;
+            bounds.lo = {std::min(bounds.lo.x, lo.x), std::min(bounds.lo.y, lo.y),
+                         std::min(bounds.lo.z, lo.z)};
+            bounds.hi = {std::max(bounds.hi.x, hi.x), std::max(bounds.hi.y, hi.y),
+                         std::max(bounds.hi.z, hi.z)};
+        }
+    }
+    fmt::memory_buffer out;
+    const auto put = [&](fmt::string_view format, auto&&... args) {
+        fmt::vformat_to(std::back_inserter(out), format, fmt::make_format_args(args...));
+    };
+    put("ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}\nITEM: BOX BOUNDS ff ff ff\n", timestep,
+        p.localCount());
+    put("{:.17g} {:.17g}\n{:.17g} {:.17g}\n{:.17g} {:.17g}\n", bounds.lo.x, bounds.hi.x,
+        bounds.lo.y, bounds.hi.y, bounds.lo.z, bounds.hi.z);
+    put("ITEM: ATOMS id type x y z vx vy vz omegax omegay omegaz radius temperature\n");
+    for (std::size_t i = 0; i < p.localCount(); ++i) {
+        put("{} {}", p.id[i], p.material[i] + 1);
+        for (const Vec3* v : {&p.position[i], &p.velocity[i], &p.angular_velocity[i]}) {
+            appendNumber(out, v->x, ' ');
+            appendNumber(out, v->y, ' ');
+            appendNumber(out, v->z, ' ');
+        }
+        appendNumber(out, p.radius[i], ' ');
+        appendNumber(out, p.temperature[i], ' ');
+        out.push_back('\n');
+    }
+    return fmt::to_string(out);
+}
+
+void writeParticlesCsv(const std::filesystem::path& file, const Particles& particles) {
+    writeFileAtomic(file, particlesToCsv(particles));
+}
+
+void writeParticlesDump(const std::filesystem::path& file, const Particles& particles,
+                        long long timestep, const std::optional<Box>& box) {
+    writeFileAtomic(file, particlesToDump(particles, timestep, box));
+}
+
+} // namespace tdem

@@ -1,0 +1,77 @@
+#pragma once
+
+// Beds in and out as text (SPEC section 7), so beds from LIGGGHTS, LAMMPS, Yade or a spreadsheet
+// can enter tdem, and tdem's beds can leave it. Every number is written with 17 significant
+// digits, so a bed read back is bit-identical (its contacts survive).
+//
+// CSV: a header line naming the columns, any order, comma-separated; `x,y,z,radius` required;
+// optional `id`, `vx,vy,vz` (all three), `wx,wy,wz` (all three), `temperature`. Lines starting with
+// '#' and blank lines are skipped. Any other column is an error naming it.
+//
+// LIGGGHTS/LAMMPS text dump (`dump custom`): the LAST snapshot in the file is read (the end state
+// of a run is what one imports). `ITEM: ATOMS` must name x y z (or xu yu zu) and radius (or
+// diameter); id, vx vy vz, omegax omegay omegaz (or wx wy wz) and temperature (or f_Temp,
+// f_Temp[0]) are used when present; other columns (type, fx, mass, ...) are ignored and listed in
+// ParticleFileContents::ignored_columns. Scaled coordinates (xs) are refused.
+//
+// The format is detected from the content: a file whose first non-blank line starts with "ITEM:"
+// is a dump, anything else CSV. Particles keep the file's row order; each gets material 0.
+
+#include "tdem/core/Particles.hpp"
+#include "tdem/core/Vec3.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace tdem {
+
+enum class ParticleFileFormat { Csv, LammpsDump };
+
+/// An axis-aligned box [m].
+struct Box {
+    Vec3 lo;
+    Vec3 hi;
+};
+
+/// A bed read from a file, with what the file did and did not say.
+struct ParticleFileContents {
+    /// The spheres: id, position, radius and, where the file has them, velocity, angular
+    /// velocity and temperature (else 0). Derived fields are not set: call setDerived().
+    Particles particles;
+    ParticleFileFormat format = ParticleFileFormat::Csv;
+    bool has_id = false;               ///< ids came from the file (else 0, 1, 2, ... by row)
+    bool has_velocity = false;         ///< vx vy vz were given
+    bool has_angular_velocity = false; ///< wx wy wz (omegax ...) were given
+    bool has_temperature = false;      ///< temperature was given
+    std::optional<long long> timestep; ///< dump: the snapshot's ITEM: TIMESTEP
+    std::optional<Box> box;            ///< dump: ITEM: BOX BOUNDS
+    std::vector<std::string> ignored_columns; ///< dump columns tdem does not use
+};
+
+/// Reads a CSV file or LIGGGHTS/LAMMPS text dump. Throws tdem::Error naming the file, line,
+/// column and what is wrong: missing or unknown columns, a wrong number of fields, text that is
+/// not a number, NaN/inf, a radius <= 0, a temperature <= 0, duplicate ids, a declared atom count
+/// that does not match the rows, a truncated file, or no particles at all.
+ParticleFileContents readParticleFile(const std::filesystem::path& file);
+
+/// As readParticleFile, from text; `source_name` names it in errors.
+ParticleFileContents parseParticleText(std::string_view text, const std::string& source_name);
+
+/// The local particles as CSV: `id,x,y,z,radius,vx,vy,vz,wx,wy,wz,temperature`, 17 digits.
+std::string particlesToCsv(const Particles& particles);
+
+/// The local particles as one LAMMPS `dump custom` snapshot with columns
+/// `id type x y z vx vy vz omegax omegay omegaz radius temperature` (type = material + 1) and
+/// the given box (default: the spheres' bounding box), 17 digits.
+std::string particlesToDump(const Particles& particles, long long timestep = 0,
+                            const std::optional<Box>& box = std::nullopt);
+
+/// Writes particlesToCsv / particlesToDump atomically (see AtomicFile.hpp).
+void writeParticlesCsv(const std::filesystem::path& file, const Particles& particles);
+void writeParticlesDump(const std::filesystem::path& file, const Particles& particles,
+                        long long timestep = 0, const std::optional<Box>& box = std::nullopt);
+
+} // namespace tdem
