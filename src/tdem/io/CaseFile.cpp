@@ -3,16 +3,15 @@
 #include "tdem/core/Error.hpp"
 #include "tdem/io/Numbers.hpp"
 
-#include <fmt/core.h>
-#include <toml++/toml.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <fmt/core.h>
 #include <fstream>
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <toml++/toml.h>
 #include <utility>
 
 namespace tdem {
@@ -77,7 +76,9 @@ std::string_view typeName(const toml::node& node) {
     return "nothing";
 }
 
-int lineOf(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
+int lineOf(const toml::node& node) {
+    return static_cast<int>(node.source().begin.line);
+}
 
 /// Levenshtein distance, to suggest the key a typo meant.
 std::size_t editDistance(std::string_view a, std::string_view b) {
@@ -224,10 +225,10 @@ public:
         }
         for (auto&& [key, value] : *m_table) {
             if (std::find(m_known.begin(), m_known.end(), key.str()) == m_known.end()) {
-                throw Error(ErrorContext{m_file, static_cast<int>(key.source().begin.line),
-                                         keyPath(key.str())},
-                            unknownNameMessage(fmt::format("key in [{}]", m_path), key.str(),
-                                               m_known));
+                throw Error(
+                    ErrorContext{m_file, static_cast<int>(key.source().begin.line),
+                                 keyPath(key.str())},
+                    unknownNameMessage(fmt::format("key in [{}]", m_path), key.str(), m_known));
             }
         }
     }
@@ -299,8 +300,9 @@ void readContainer(Section& s, ContainerConfig& c) {
     s.read("height", c.height);
     s.check("height", c.height > 0.0, rangeMessage("a height > 0 [m]", c.height));
     s.read("plate_z", c.plate_z);
-    s.check("plate_z", !c.plate_z || *c.plate_z > 0.0,
-            rangeMessage("a plate height > 0 [m] (the bottom wall is z = 0)", c.plate_z.value_or(0)));
+    s.check(
+        "plate_z", !c.plate_z || *c.plate_z > 0.0,
+        rangeMessage("a plate height > 0 [m] (the bottom wall is z = 0)", c.plate_z.value_or(0)));
 }
 
 void readParticles(Section& s, ParticlesConfig& p, const std::filesystem::path& base_dir) {
@@ -519,8 +521,8 @@ CaseConfig parseTable(const toml::table& root, const std::string& file,
                       const std::filesystem::path& base_dir) {
     CaseConfig config;
     config.source = file;
-    const std::vector<std::string> sections{"material", "wall_material", "container", "particles",
-                                            "simulation", "settle",       "simulate",  "compress",
+    const std::vector<std::string> sections{"material",   "wall_material", "container", "particles",
+                                            "simulation", "settle",        "simulate",  "compress",
                                             "heat",       "output"};
     for (auto&& [key, node] : root) {
         const int line = static_cast<int>(key.source().begin.line);
@@ -580,7 +582,8 @@ CaseConfig parseTable(const toml::table& root, const std::string& file,
 }
 
 // The built-in default case; cases/small.toml holds the same text (CaseFileTest keeps them equal).
-constexpr std::string_view default_case_toml = R"(# tdem's small case: the paper's study (Kiani-Oshtorjani & Jalali 2019) on a bed small enough
+constexpr std::string_view default_case_toml =
+    R"(# tdem's small case: the paper's study (Kiani-Oshtorjani & Jalali 2019) on a bed small enough
 # to run in a minute or two on 2 cores. `tdem` with no arguments runs exactly this case.
 #
 # What is scaled, and why the physics is kept:
@@ -677,10 +680,11 @@ std::string tomlArray(const std::vector<double>& values) {
 
 class TomlWriter {
 public:
-    void section(std::string_view name) { m_out += fmt::format("{}[{}]\n", m_out.empty() ? "" : "\n", name); }
+    void section(std::string_view name) {
+        m_out += fmt::format("{}[{}]\n", m_out.empty() ? "" : "\n", name);
+    }
     void number(std::string_view key, double value) { line(key, tomlNumber(value)); }
-    void number(std::string_view key, const std::optional<double>& value,
-                std::string_view absent) {
+    void number(std::string_view key, const std::optional<double>& value, std::string_view absent) {
         if (value) {
             number(key, *value);
         } else {
@@ -713,13 +717,21 @@ private:
 
 } // namespace
 
-std::string_view toString(ContainerType type) noexcept { return nameOf(container_names, type); }
-std::string_view toString(ConductanceModel model) noexcept { return nameOf(model_names, model); }
+std::string_view toString(ContainerType type) noexcept {
+    return nameOf(container_names, type);
+}
+std::string_view toString(ConductanceModel model) noexcept {
+    return nameOf(model_names, model);
+}
 std::string_view toString(ContactRadiusModel model) noexcept {
     return nameOf(contact_radius_names, model);
 }
-std::string_view toString(HeatSolverKind solver) noexcept { return nameOf(solver_names, solver); }
-std::string_view toString(ImplicitScheme scheme) noexcept { return nameOf(scheme_names, scheme); }
+std::string_view toString(HeatSolverKind solver) noexcept {
+    return nameOf(solver_names, solver);
+}
+std::string_view toString(ImplicitScheme scheme) noexcept {
+    return nameOf(scheme_names, scheme);
+}
 
 CaseConfig parseCaseString(std::string_view toml_text, const std::string& source_name,
                            const std::filesystem::path& base_dir) {
@@ -728,9 +740,9 @@ CaseConfig parseCaseString(std::string_view toml_text, const std::string& source
         root = toml::parse(toml_text, source_name);
     } catch (const toml::parse_error& e) {
         const auto& where = e.source().begin;
-        throw Error(ErrorContext{source_name, static_cast<int>(where.line), ""},
-                    fmt::format("TOML syntax error at column {}: {}", where.column,
-                                e.description()));
+        throw Error(
+            ErrorContext{source_name, static_cast<int>(where.line), ""},
+            fmt::format("TOML syntax error at column {}: {}", where.column, e.description()));
     }
     return parseTable(root, source_name, base_dir);
 }
@@ -748,9 +760,13 @@ CaseConfig loadCaseFile(const std::filesystem::path& file) {
     return parseCaseString(text.str(), file.string(), file.parent_path());
 }
 
-std::string_view defaultCaseToml() { return default_case_toml; }
+std::string_view defaultCaseToml() {
+    return default_case_toml;
+}
 
-CaseConfig defaultCase() { return parseCaseString(default_case_toml, "<built-in default case>"); }
+CaseConfig defaultCase() {
+    return parseCaseString(default_case_toml, "<built-in default case>");
+}
 
 std::string toToml(const CaseConfig& c) {
     TomlWriter w;

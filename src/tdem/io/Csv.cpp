@@ -32,7 +32,9 @@ void CsvTable::addRow(std::initializer_list<double> values) {
     addRow(values.begin(), values.size());
 }
 
-void CsvTable::addRow(const std::vector<double>& values) { addRow(values.data(), values.size()); }
+void CsvTable::addRow(const std::vector<double>& values) {
+    addRow(values.data(), values.size());
+}
 
 std::string CsvTable::text() const {
     fmt::memory_buffer out;
@@ -45,6 +47,8 @@ std::string CsvTable::text() const {
     return fmt::to_string(out);
 }
 
-void CsvTable::write(const std::filesystem::path& path) const { writeFileAtomic(path, text()); }
+void CsvTable::write(const std::filesystem::path& path) const {
+    writeFileAtomic(path, text());
+}
 
 } // namespace tdem

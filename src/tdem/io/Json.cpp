@@ -3,9 +3,8 @@
 #include "tdem/core/Error.hpp"
 #include "tdem/io/AtomicFile.hpp"
 
-#include <fmt/core.h>
-
 #include <cmath>
+#include <fmt/core.h>
 
 namespace tdem {
 
@@ -24,8 +23,8 @@ Json& Json::operator[](std::string_view key) {
     }
     auto* object = std::get_if<Object>(&m_value);
     if (object == nullptr) {
-        throw Error(fmt::format("JSON: cannot set member '{}' of a value that is not an object",
-                                key));
+        throw Error(
+            fmt::format("JSON: cannot set member '{}' of a value that is not an object", key));
     }
     for (auto& [name, value] : *object) {
         if (name == key) {

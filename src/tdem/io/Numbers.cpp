@@ -1,14 +1,15 @@
 #include "tdem/io/Numbers.hpp"
 
-#include <fmt/core.h>
-
 #include <charconv>
 #include <cmath>
+#include <fmt/core.h>
 #include <system_error>
 
 namespace tdem {
 
-std::string formatExact(double value) { return fmt::format("{:.17g}", value); }
+std::string formatExact(double value) {
+    return fmt::format("{:.17g}", value);
+}
 
 std::string formatShortest(double value) {
     if (!std::isfinite(value)) {

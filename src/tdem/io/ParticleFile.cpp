@@ -4,10 +4,9 @@
 #include "tdem/io/AtomicFile.hpp"
 #include "tdem/io/Numbers.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -64,7 +63,9 @@ std::vector<std::string_view> splitFields(std::string_view text, bool csv) {
     return fields;
 }
 
-bool isBlank(std::string_view text) { return trimBlanks(text).empty(); }
+bool isBlank(std::string_view text) {
+    return trimBlanks(text).empty();
+}
 
 /// The columns of a file, mapped to fields, and the checks on the set of names.
 struct Layout {
@@ -75,10 +76,10 @@ struct Layout {
 
 std::optional<Field> csvField(std::string_view name) {
     static const std::unordered_map<std::string_view, Field> fields{
-        {"id", Field::Id},   {"x", Field::X},   {"y", Field::Y},
-        {"z", Field::Z},     {"radius", Field::Radius}, {"vx", Field::Vx},
-        {"vy", Field::Vy},   {"vz", Field::Vz}, {"wx", Field::Wx},
-        {"wy", Field::Wy},   {"wz", Field::Wz}, {"temperature", Field::Temperature}};
+        {"id", Field::Id}, {"x", Field::X},           {"y", Field::Y},
+        {"z", Field::Z},   {"radius", Field::Radius}, {"vx", Field::Vx},
+        {"vy", Field::Vy}, {"vz", Field::Vz},         {"wx", Field::Wx},
+        {"wy", Field::Wy}, {"wz", Field::Wz},         {"temperature", Field::Temperature}};
     const auto it = fields.find(name);
     return it == fields.end() ? std::nullopt : std::optional(it->second);
 }
@@ -233,8 +234,8 @@ public:
         const double radius =
             m_layout.has(Field::Radius) ? v(Field::Radius) : 0.5 * v(Field::Diameter);
         Particles& p = m_out.particles;
-        const std::size_t k = p.add({v(Field::X), v(Field::Y), v(Field::Z)}, radius, 0,
-                                    v(Field::Temperature));
+        const std::size_t k =
+            p.add({v(Field::X), v(Field::Y), v(Field::Z)}, radius, 0, v(Field::Temperature));
         p.id[k] = id;
         p.velocity[k] = {v(Field::Vx), v(Field::Vy), v(Field::Vz)};
         p.angular_velocity[k] = {v(Field::Wx), v(Field::Wy), v(Field::Wz)};
@@ -310,8 +311,8 @@ ParticleFileContents parseDump(const std::vector<Line>& lines, const std::string
     const auto integer = [&](const Line& line, std::string_view what) {
         const std::optional<long long> value = parseInteger(line.text);
         if (!value) {
-            fail(line.number, fmt::format("expected {} (an integer), got '{}'", what,
-                                          trimBlanks(line.text)));
+            fail(line.number,
+                 fmt::format("expected {} (an integer), got '{}'", what, trimBlanks(line.text)));
         }
         return *value;
     };
@@ -368,9 +369,8 @@ ParticleFileContents parseDump(const std::vector<Line>& lines, const std::string
                      fmt::format("the snapshot of line {} declares {} atoms but {} rows follow "
                                  "'ITEM: ATOMS' (line {}){}",
                                  snapshot_line, *count, rows, line.number,
-                                 rows < static_cast<std::size_t>(*count)
-                                     ? "; the file is truncated"
-                                     : ""));
+                                 rows < static_cast<std::size_t>(*count) ? "; the file is truncated"
+                                                                         : ""));
             }
             if (*count == 0) {
                 noParticles(source, count_line);

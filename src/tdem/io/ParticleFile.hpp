@@ -42,12 +42,12 @@ struct ParticleFileContents {
     /// velocity and temperature (else 0). Derived fields are not set: call setDerived().
     Particles particles;
     ParticleFileFormat format = ParticleFileFormat::Csv;
-    bool has_id = false;               ///< ids came from the file (else 0, 1, 2, ... by row)
-    bool has_velocity = false;         ///< vx vy vz were given
-    bool has_angular_velocity = false; ///< wx wy wz (omegax ...) were given
-    bool has_temperature = false;      ///< temperature was given
-    std::optional<long long> timestep; ///< dump: the snapshot's ITEM: TIMESTEP
-    std::optional<Box> box;            ///< dump: ITEM: BOX BOUNDS
+    bool has_id = false;                      ///< ids came from the file (else 0, 1, 2, ... by row)
+    bool has_velocity = false;                ///< vx vy vz were given
+    bool has_angular_velocity = false;        ///< wx wy wz (omegax ...) were given
+    bool has_temperature = false;             ///< temperature was given
+    std::optional<long long> timestep;        ///< dump: the snapshot's ITEM: TIMESTEP
+    std::optional<Box> box;                   ///< dump: ITEM: BOX BOUNDS
     std::vector<std::string> ignored_columns; ///< dump columns tdem does not use
 };
 

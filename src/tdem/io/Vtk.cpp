@@ -5,7 +5,6 @@
 #include "tdem/io/Numbers.hpp"
 
 #include <fmt/format.h>
-
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -29,11 +28,15 @@ void dataArray(Buffer& out, std::string_view type, std::string_view name, int co
     fmt::format_to(std::back_inserter(out), "        </DataArray>\n");
 }
 
-void scalar(Buffer& out, double v) { fmt::format_to(std::back_inserter(out), "{:.17g}", v); }
+void scalar(Buffer& out, double v) {
+    fmt::format_to(std::back_inserter(out), "{:.17g}", v);
+}
 void vector(Buffer& out, const Vec3& v) {
     fmt::format_to(std::back_inserter(out), "{:.17g} {:.17g} {:.17g}", v.x, v.y, v.z);
 }
-void index(Buffer& out, std::uint32_t v) { fmt::format_to(std::back_inserter(out), "{}", v); }
+void index(Buffer& out, std::uint32_t v) {
+    fmt::format_to(std::back_inserter(out), "{}", v);
+}
 
 std::string xmlAttribute(std::string_view text) {
     std::string out;
@@ -111,8 +114,9 @@ std::string pvdText(const std::vector<VtkFrame>& frames) {
                       "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
                       "  <Collection>\n";
     for (const VtkFrame& frame : frames) {
-        out += fmt::format("    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}\"/>\n",
-                           frame.time, xmlAttribute(frame.file));
+        out +=
+            fmt::format("    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}\"/>\n",
+                        frame.time, xmlAttribute(frame.file));
     }
     return out + "  </Collection>\n</VTKFile>\n";
 }

@@ -22,8 +22,8 @@ void writeVtp(const std::filesystem::path& file, const Particles& particles, dou
 
 /// One frame listed in a .pvd file.
 struct VtkFrame {
-    double time = 0.0;  ///< [s]
-    std::string file;   ///< the .vtp, relative to the .pvd's folder
+    double time = 0.0; ///< [s]
+    std::string file;  ///< the .vtp, relative to the .pvd's folder
 };
 
 /// The .pvd text listing `frames`.
