@@ -97,7 +97,17 @@ void Json::dumpTo(std::string& out, int indent, int depth) const {
     } else if (const std::int64_t* i = std::get_if<std::int64_t>(&m_value)) {
         out += fmt::format("{}", *i);
     } else if (const double* d = std::get_if<double>(&m_value)) {
-        out += std::isfinite(*d) ? fmt::format("{:.17g}", *d) : "null";
+        if (!std::isfinite(*d)) {
+            out += "null";
+        } else {
+            // A double stays a float for readers that tell them apart (Python's json): 1.6e6
+            // is written 1600000.0, not 1600000.
+            const std::string text = fmt::format("{:.17g}", *d);
+            out += text;
+            if (text.find_first_of(".e") == std::string::npos) {
+                out += ".0";
+            }
+        }
     } else if (const std::string* s = std::get_if<std::string>(&m_value)) {
         out += jsonQuote(*s);
     } else if (const Array* array = std::get_if<Array>(&m_value)) {

@@ -2,8 +2,8 @@
 
 // A small JSON value for summary.json: null, booleans, numbers, strings, arrays and objects that
 // keep their insertion order (so output is deterministic and reads like the code that built it).
-// Doubles are written with 17 significant digits (exact); NaN and infinities, which JSON cannot
-// hold, as null.
+// Doubles are written with 17 significant digits (exact; an integral double keeps a ".0" so it
+// reads back as a float); NaN and infinities, which JSON cannot hold, as null.
 
 #include <cstdint>
 #include <filesystem>

@@ -1,0 +1,104 @@
+#include "tdem/io/Vtk.hpp"
+
+#include "TestFiles.hpp"
+
+#include <gtest/gtest.h>
+#include <string>
+
+namespace tdem {
+namespace {
+
+Particles threeSpheres() {
+    Particles p;
+    for (int k = 0; k < 3; ++k) {
+        const std::size_t i = p.add({0.1 * k, 0.2, 1.0 / 3.0 + k}, 0.002 * (k + 1), 0, 300.0 + k);
+        p.velocity[i] = {1.0 * k, -2.0, 0.1};
+        p.force[i] = {0.0, 0.0, -9.81 * k};
+        p.heat_flow[i] = 0.01 * k;
+        p.id[i] = static_cast<std::uint32_t>(10 + k);
+    }
+    return p;
+}
+
+// The check uses Python's xml.etree (Debian's /usr/bin/python3 always has it) rather than a C++
+// XML library, which tdem does not otherwise need. It parses the file as XML, walks the VTK
+// structure ParaView reads, and prints values back with repr() for an exact comparison.
+constexpr const char* vtp_check = R"(
+import sys, xml.etree.ElementTree as ET
+root = ET.parse(sys.argv[1]).getroot()
+assert root.tag == "VTKFile" and root.get("type") == "PolyData"
+piece = root.find("PolyData/Piece")
+n = int(piece.get("NumberOfPoints"))
+assert int(piece.get("NumberOfVerts")) == n
+arrays = {a.get("Name"): a for a in piece.find("PointData")}
+def values(a): return a.text.split()
+for name, comps in [("radius", 1), ("velocity", 3), ("angular_velocity", 3), ("force", 3),
+                    ("temperature", 1), ("heat_flow", 1), ("id", 1)]:
+    assert int(arrays[name].get("NumberOfComponents")) == comps, name
+    assert len(values(arrays[name])) == n * comps, name
+points = [float(v) for v in values(piece.find("Points/DataArray"))]
+assert len(points) == 3 * n
+verts = {a.get("Name"): [int(v) for v in values(a)] for a in piece.find("Verts")}
+assert verts["connectivity"] == list(range(n)) and verts["offsets"] == list(range(1, n + 1))
+time = float(root.find("PolyData/FieldData/DataArray").text)
+print(n, repr(time), repr(points[2]), repr(points[5]), values(arrays["id"])[2],
+      repr(float(values(arrays["force"])[8])), repr(float(values(arrays["radius"])[1])))
+)";
+
+constexpr const char* pvd_check = R"(
+import sys, xml.etree.ElementTree as ET
+root = ET.parse(sys.argv[1]).getroot()
+assert root.get("type") == "Collection"
+print(";".join(d.get("timestep") + "=" + d.get("file") for d in root.find("Collection")))
+)";
+
+TEST(Vtk, FrameIsValidXmlWithEveryArray) {
+    if (!test::havePython()) {
+        GTEST_SKIP() << "/usr/bin/python3 not found";
+    }
+    test::TempDir dir("vtp");
+    writeVtp(dir / "frame.vtp", threeSpheres(), 0.125);
+    const auto output = test::runPython(dir.path(), vtp_check, dir / "frame.vtp");
+    ASSERT_TRUE(output) << test::readText(dir / "frame.vtp");
+    // z of sphere 0 is 1/3 and of sphere 1 is 4/3: both must come back exactly.
+    EXPECT_EQ(*output, "3 0.125 0.3333333333333333 1.3333333333333333 12 -19.62 0.004\n");
+}
+
+TEST(Vtk, SeriesListsFramesWithTimesAndResumes) {
+    if (!test::havePython()) {
+        GTEST_SKIP() << "/usr/bin/python3 not found";
+    }
+    test::TempDir dir("pvd");
+    const Particles p = threeSpheres();
+    {
+        VtkSeries series(dir.path(), "settle");
+        EXPECT_EQ(series.append(p, 0.0), dir / "settle_000000.vtp");
+        series.append(p, 0.01);
+        series.append(p, 0.02);
+        EXPECT_EQ(series.frames().size(), 3u);
+    }
+    auto output = test::runPython(dir.path(), pvd_check, dir / "settle.pvd");
+    ASSERT_TRUE(output);
+    EXPECT_EQ(*output, "0=settle_000000.vtp;0.01=settle_000001.vtp;0.02=settle_000002.vtp\n");
+
+    // A run killed after its checkpoint at t = 0.01 resumes there: the frame written after the
+    // checkpoint is dropped and the next one takes its number.
+    VtkSeries resumed(dir.path(), "settle");
+    EXPECT_EQ(resumed.resumeAt(0.01), 2u);
+    resumed.append(p, 0.015);
+    output = test::runPython(dir.path(), pvd_check, dir / "settle.pvd");
+    ASSERT_TRUE(output);
+    EXPECT_EQ(
+        *output,
+        "0=settle_000000.vtp;0.01=settle_000001.vtp;0.014999999999999999=settle_000002.vtp\n");
+}
+
+TEST(Vtk, ResumeWithoutAPvdStartsAfresh) {
+    test::TempDir dir("pvd-none");
+    VtkSeries series(dir.path(), "heat");
+    EXPECT_EQ(series.resumeAt(1.0), 0u);
+    EXPECT_TRUE(series.frames().empty());
+}
+
+} // namespace
+} // namespace tdem
