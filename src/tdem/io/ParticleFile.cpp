@@ -146,9 +146,11 @@ Layout makeLayout(const std::vector<std::string_view>& names, ParticleFileFormat
         layout.names.emplace_back(name);
     }
     if (!unknown.empty()) {
+        const bool semicolons = names.size() == 1 && names[0].find(';') != std::string_view::npos;
         fail(fmt::format("unknown column(s) {}; a CSV bed has x, y, z, radius and optionally id, "
-                         "vx, vy, vz, wx, wy, wz, temperature",
-                         fmt::join(unknown, ", ")));
+                         "vx, vy, vz, wx, wy, wz, temperature{}",
+                         fmt::join(unknown, ", "),
+                         semicolons ? " (fields are separated by commas, not semicolons)" : ""));
     }
     for (const auto& [f, name] : {std::pair{Field::X, "x"}, {Field::Y, "y"}, {Field::Z, "z"}}) {
         if (!layout.has(f)) {
@@ -221,8 +223,9 @@ public:
                 fail(fmt::format("expected a {} > 0 [m], got {}",
                                  f == Field::Radius ? "radius" : "diameter", fields[c]));
             }
-            if (f == Field::Temperature && !(*value > 0.0)) {
-                fail(fmt::format("expected an absolute temperature > 0 [K], got {}", fields[c]));
+            // 0 K is how tdem writes a temperature that was never set (before any heat stage).
+            if (f == Field::Temperature && *value < 0.0) {
+                fail(fmt::format("expected an absolute temperature >= 0 [K], got {}", fields[c]));
             }
             values[static_cast<int>(f)] = *value;
         }
@@ -397,6 +400,11 @@ void appendNumber(fmt::memory_buffer& out, double value, char separator) {
 } // namespace
 
 ParticleFileContents parseParticleText(std::string_view text, const std::string& source_name) {
+    // Spreadsheets often start a UTF-8 CSV with a byte-order mark; it is not part of the header.
+    constexpr std::string_view byte_order_mark = "\xEF\xBB\xBF";
+    if (text.substr(0, byte_order_mark.size()) == byte_order_mark) {
+        text.remove_prefix(byte_order_mark.size());
+    }
     const std::vector<Line> lines = splitLines(text);
     const auto first = std::find_if(lines.begin(), lines.end(),
                                     [](const Line& line) { return !isBlank(line.text); });

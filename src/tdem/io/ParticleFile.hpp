@@ -6,7 +6,8 @@
 //
 // CSV: a header line naming the columns, any order, comma-separated; `x,y,z,radius` required;
 // optional `id`, `vx,vy,vz` (all three), `wx,wy,wz` (all three), `temperature`. Lines starting with
-// '#' and blank lines are skipped. Any other column is an error naming it.
+// '#' and blank lines are skipped, as is a UTF-8 byte-order mark. Any other column is an error
+// naming it.
 //
 // LIGGGHTS/LAMMPS text dump (`dump custom`): the LAST snapshot in the file is read (the end state
 // of a run is what one imports). `ITEM: ATOMS` must name x y z (or xu yu zu) and radius (or
@@ -53,8 +54,8 @@ struct ParticleFileContents {
 
 /// Reads a CSV file or LIGGGHTS/LAMMPS text dump. Throws tdem::Error naming the file, line,
 /// column and what is wrong: missing or unknown columns, a wrong number of fields, text that is
-/// not a number, NaN/inf, a radius <= 0, a temperature <= 0, duplicate ids, a declared atom count
-/// that does not match the rows, a truncated file, or no particles at all.
+/// not a number, NaN/inf, a radius <= 0, a temperature < 0 (0 K means not set), duplicate ids, a
+/// declared atom count that does not match the rows, a truncated file, or no particles at all.
 ParticleFileContents readParticleFile(const std::filesystem::path& file);
 
 /// As readParticleFile, from text; `source_name` names it in errors.

@@ -173,4 +173,13 @@ struct CaseConfig {
     OutputConfig output;
 };
 
+/// The mechanical time step [s]: simulation.dt if set, else dt_fraction * the Rayleigh time of a
+/// sphere of `min_radius` [m] of `material` (the smallest sphere sets the limit).
+double mechanicalTimeStep(const SimulationConfig& simulation, const Material& material,
+                          double min_radius) noexcept;
+
+/// The Verlet-list skin [m]: simulation.neighbor_skin if set, else 0.1 diameters of a sphere of
+/// `max_radius` [m].
+double neighborSkin(const SimulationConfig& simulation, double max_radius) noexcept;
+
 } // namespace tdem

@@ -336,3 +336,21 @@ TEST(CaseFile, EnumNamesRoundTrip) {
 
 } // namespace
 } // namespace tdem
+
+namespace tdem {
+namespace {
+
+TEST(CaseConfig, TimeStepAndSkinFollowTheirKeysOrDefaults) {
+    SimulationConfig simulation;
+    // Paper: t_R = 2.39e-6 s (Table 1), so 0.2 t_R = 4.79e-7 s; by hand
+    // pi * 0.002 * sqrt(2500 / (5e10 / 2.4)) / (0.1631 * 0.2 + 0.8766) = 2.3938752e-6 s.
+    EXPECT_NEAR(mechanicalTimeStep(simulation, Material{}, 0.002), 0.2 * 2.3938752e-6, 0.2 * 1e-13);
+    simulation.dt = 1e-7;
+    EXPECT_EQ(mechanicalTimeStep(simulation, Material{}, 0.002), 1e-7);
+    EXPECT_EQ(neighborSkin(simulation, 0.002), 0.2 * 0.002); // 0.1 diameters
+    simulation.neighbor_skin = 5e-4;
+    EXPECT_EQ(neighborSkin(simulation, 0.002), 5e-4);
+}
+
+} // namespace
+} // namespace tdem

@@ -146,6 +146,10 @@ TEST(ParticleFile, CsvColumnsInAnyOrderWithCommentsAndCrlf) {
     const ParticleFileContents crlf =
         parseParticleText("x,y,z,radius\r\n1,2,3,0.5\r\n+4,5e-1,-6,.25\r\n", "crlf.csv");
     ASSERT_EQ(crlf.particles.size(), 2u);
+    const ParticleFileContents bom =
+        parseParticleText("\xEF\xBB\xBFx,y,z,radius,temperature\n1,2,3,0.5,0\n", "bom.csv");
+    EXPECT_EQ(bom.particles.position[0], (Vec3{1.0, 2.0, 3.0}));
+    EXPECT_EQ(bom.particles.temperature[0], 0.0); // 0 K: written before any heat stage
     EXPECT_EQ(crlf.particles.position[1], (Vec3{4.0, 0.5, -6.0}));
     EXPECT_EQ(crlf.particles.radius[1], 0.25);
 }
@@ -197,10 +201,11 @@ const BadParticles bad_particle_files[] = {
     {"infinity", "x,y,z,radius\n0,0,0,inf\n", 2, {"'radius'", "finite"}},
     {"zero radius", "x,y,z,radius\n0,0,0,0\n", 2, {"'radius'", "radius > 0"}},
     {"negative radius", "# c\nx,y,z,radius\n0,0,0,-1e-3\n", 3, {"radius > 0", "-1e-3"}},
-    {"zero temperature",
-     "x,y,z,radius,temperature\n0,0,0,1,0\n",
+    {"negative temperature",
+     "x,y,z,radius,temperature\n0,0,0,1,-1\n",
      2,
-     {"'temperature'", "absolute temperature"}},
+     {"'temperature'", "absolute temperature >= 0"}},
+    {"semicolons", "x;y;z;radius\n", 1, {"unknown column(s) x;y;z;radius", "not semicolons"}},
     {"too few fields", "x,y,z,radius\n0,0,0\n", 2, {"expected 4 fields", "got 3"}},
     {"too many fields", "x,y,z,radius\n0,0,0,1,2\n", 2, {"expected 4 fields", "got 5"}},
     {"unknown columns",
