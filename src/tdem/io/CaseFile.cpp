@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fmt/core.h>
+#include <fmt/format.h>
 #include <fstream>
 #include <limits>
 #include <numbers>
@@ -16,6 +16,10 @@
 
 namespace tdem {
 namespace {
+
+constexpr std::array<std::string_view, 10> section_names{
+    "material", "wall_material", "container", "particles", "simulation",
+    "settle",   "simulate",      "compress",  "heat",      "output"};
 
 constexpr std::array<std::pair<std::string_view, ContainerType>, 2> container_names{{
     {"cylinder", ContainerType::Cylinder},
@@ -113,6 +117,9 @@ std::string unknownNameMessage(std::string_view what, std::string_view name,
     }
     return message;
 }
+
+/// " 'key' is a key of [a], [b]." for the sections other than `except` that have `key`, or "".
+std::string sectionsWithKey(std::string_view key, std::string_view except);
 
 /// One [section] of the case file. Each read marks its key as known, so finish() can report
 /// every key the program does not understand.
@@ -228,7 +235,8 @@ public:
                 throw Error(
                     ErrorContext{m_file, static_cast<int>(key.source().begin.line),
                                  keyPath(key.str())},
-                    unknownNameMessage(fmt::format("key in [{}]", m_path), key.str(), m_known));
+                    unknownNameMessage(fmt::format("key in [{}]", m_path), key.str(), m_known) +
+                        sectionsWithKey(key.str(), m_path));
             }
         }
     }
@@ -243,6 +251,11 @@ private:
     }
     std::string keyPath(std::string_view key) const { return fmt::format("{}.{}", m_path, key); }
 
+public:
+    /// The keys the reads so far asked for (on a section without a table: all it knows).
+    const std::vector<std::string>& knownKeys() const noexcept { return m_known; }
+
+private:
     double number(std::string_view key, const toml::node& n, int fallback_line = 0) const {
         // Array elements written inline carry their own line; keep the array's if they do not.
         const int line = lineOf(n) > 0 ? lineOf(n) : fallback_line;
@@ -517,22 +530,56 @@ void checkAcrossSections(const CaseConfig& c, Section& container, Section& parti
                     "(tdem places the plate itself over beds it inserts)");
 }
 
+/// The keys of section `name`, from its reader run on an absent table (all defaults valid).
+std::vector<std::string> keysOfSection(std::string_view name) {
+    static const std::string no_file;
+    Section s(nullptr, std::string(name), no_file);
+    CaseConfig c;
+    if (name == "material" || name == "wall_material") {
+        readMaterial(s, c.material);
+    } else if (name == "container") {
+        readContainer(s, c.container);
+    } else if (name == "particles") {
+        readParticles(s, c.particles, {});
+    } else if (name == "simulation") {
+        readSimulation(s, c.simulation);
+    } else if (name == "settle") {
+        readSettle(s, c.settle.emplace());
+    } else if (name == "simulate") {
+        readSimulate(s, c.simulate.emplace());
+    } else if (name == "compress") {
+        readCompress(s, c.compress.emplace());
+    } else if (name == "heat") {
+        readHeat(s, c.heat.emplace());
+    } else if (name == "output") {
+        readOutput(s, c.output);
+    }
+    return s.knownKeys();
+}
+
+std::string sectionsWithKey(std::string_view key, std::string_view except) {
+    std::vector<std::string> found;
+    for (const std::string_view name : section_names) {
+        const std::vector<std::string> keys = keysOfSection(name);
+        if (name != except && std::find(keys.begin(), keys.end(), key) != keys.end()) {
+            found.push_back(fmt::format("[{}]", name));
+        }
+    }
+    return found.empty() ? "" : fmt::format(" '{}' is a key of {}.", key, fmt::join(found, ", "));
+}
+
 CaseConfig parseTable(const toml::table& root, const std::string& file,
                       const std::filesystem::path& base_dir) {
     CaseConfig config;
     config.source = file;
-    const std::vector<std::string> sections{"material",   "wall_material", "container", "particles",
-                                            "simulation", "settle",        "simulate",  "compress",
-                                            "heat",       "output"};
+    const std::vector<std::string> sections(section_names.begin(), section_names.end());
     for (auto&& [key, node] : root) {
         const int line = static_cast<int>(key.source().begin.line);
         if (std::find(sections.begin(), sections.end(), key.str()) == sections.end()) {
             throw Error(ErrorContext{file, line, std::string(key.str())},
-                        node.is_table()
-                            ? unknownNameMessage("section", key.str(), sections)
-                            : fmt::format("a key outside any section; keys belong in a [section]. "
-                                          "{}",
-                                          unknownNameMessage("section", key.str(), sections)));
+                        node.is_table() ? unknownNameMessage("section", key.str(), sections)
+                                        : "a key outside any section; keys belong in a [section]." +
+                                              sectionsWithKey(key.str(), ""));
         }
         if (!node.is_table()) {
             throw Error(ErrorContext{file, line, std::string(key.str())},
