@@ -686,7 +686,7 @@ bottom_temperature = 500.0
 top_temperature = 400.0
 initial_temperature = 300.0
 duration = 300.0          # the 4 cm bed relaxes over tens of seconds (L^2 scaling)
-dt = 0.05
+dt = 0.01                 # explicit bound C / sum k ~ 0.05 s at the highest load: 4x margin
 profile_times = [5.0, 15.0, 50.0, 150.0]
 
 [output]

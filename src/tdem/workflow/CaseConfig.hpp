@@ -151,9 +151,10 @@ struct HeatConfig {
 struct OutputConfig {
     std::filesystem::path dir = "tdem-out"; ///< output folder (relative to the working dir); -o
     bool vtk = false;                       ///< write ParaView .vtp frames and a .pvd per stage
-    double vtk_interval = 0.01;     ///< simulated time between frames in DEM stages [s]; heat: per
-                                    ///< profile time
-    double progress_interval = 5.0; ///< wall-clock seconds between progress lines
+    /// Simulated time between frames in the DEM stages [s]; the heat stage writes one frame per
+    /// profile time.
+    double vtk_interval = 0.01;
+    double progress_interval = 5.0;     ///< wall-clock seconds between progress lines
     double checkpoint_interval = 600.0; ///< wall-clock seconds between checkpoints (--resume)
 };
 
