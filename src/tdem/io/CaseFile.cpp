@@ -397,9 +397,11 @@ void checkAscending(const Section& s, std::string_view key, const std::vector<do
         s.check(key, above,
                 fmt::format("expected values {} {} {}, got {} at index {}", strict_min ? ">" : ">=",
                             formatShortest(min), unit, formatShortest(values[k]), k));
-        s.check(key, k == 0 || values[k] > values[k - 1],
-                fmt::format("expected strictly ascending values, but {} at index {} follows {}",
-                            formatShortest(values[k]), k, formatShortest(values[k - 1])));
+        if (k > 0 && !(values[k] > values[k - 1])) {
+            s.fail(key, fmt::format("expected strictly ascending values, but {} at index {} "
+                                    "follows {}",
+                                    formatShortest(values[k]), k, formatShortest(values[k - 1])));
+        }
     }
 }
 

@@ -145,6 +145,11 @@ Layout makeLayout(const std::vector<std::string_view>& names, ParticleFileFormat
         layout.fields.push_back(f);
         layout.names.emplace_back(name);
     }
+    if (!unknown.empty() &&
+        std::string_view("0123456789+-.").find(names[0].front()) != std::string_view::npos) {
+        fail("the first line holds numbers, not column names: a CSV bed starts with a header "
+             "line such as x,y,z,radius (a Yade text export starts with '#format x_y_z_r')");
+    }
     if (!unknown.empty()) {
         const bool semicolons = names.size() == 1 && names[0].find(';') != std::string_view::npos;
         fail(fmt::format("unknown column(s) {}; a CSV bed has x, y, z, radius and optionally id, "
@@ -255,9 +260,12 @@ private:
     throw Error(ErrorContext{source, line, ""}, "the file holds no particles");
 }
 
-ParticleFileContents parseCsv(const std::vector<Line>& lines, const std::string& source) {
+/// CSV (header line, comma-separated) or Yade text (fixed columns x y z r, blank-separated).
+ParticleFileContents parseColumns(const std::vector<Line>& lines, const std::string& source,
+                                  ParticleFileFormat format) {
     ParticleFileContents out;
-    out.format = ParticleFileFormat::Csv;
+    out.format = format;
+    const bool csv = format == ParticleFileFormat::Csv;
     std::size_t k = 0;
     const auto skippable = [](std::string_view text) {
         text = trimBlanks(text);
@@ -267,14 +275,16 @@ ParticleFileContents parseCsv(const std::vector<Line>& lines, const std::string&
         ++k;
     }
     if (k == lines.size()) {
-        noParticles(source, 0);
+        noParticles(source, lines.empty() ? 0 : lines.back().number);
     }
+    const std::vector<std::string_view> yade_columns{"x", "y", "z", "radius"};
     const Layout layout =
-        makeLayout(splitFields(lines[k].text, true), out.format, source, lines[k].number, out);
+        csv ? makeLayout(splitFields(lines[k].text, true), format, source, lines[k].number, out)
+            : makeLayout(yade_columns, ParticleFileFormat::Csv, source, lines[k].number, out);
     RowReader reader(layout, source, out);
-    for (++k; k < lines.size(); ++k) {
+    for (k += csv ? 1 : 0; k < lines.size(); ++k) {
         if (!skippable(lines[k].text)) {
-            reader.add(lines[k], splitFields(lines[k].text, true));
+            reader.add(lines[k], splitFields(lines[k].text, csv));
         }
     }
     if (out.particles.empty()) {
@@ -411,7 +421,17 @@ ParticleFileContents parseParticleText(std::string_view text, const std::string&
     if (first != lines.end() && isItem(first->text, "ITEM:")) {
         return parseDump(lines, source_name);
     }
-    return parseCsv(lines, source_name);
+    if (first != lines.end() && isItem(first->text, "#format")) {
+        const std::vector<std::string_view> words = splitFields(first->text, false);
+        if (words.size() != 2 || words[1] != "x_y_z_r") {
+            throw Error(ErrorContext{source_name, first->number, ""},
+                        fmt::format("unsupported Yade text format '{}': export with format "
+                                    "x_y_z_r (#format x_y_z_r)",
+                                    trimBlanks(first->text)));
+        }
+        return parseColumns(lines, source_name, ParticleFileFormat::YadeText);
+    }
+    return parseColumns(lines, source_name, ParticleFileFormat::Csv);
 }
 
 ParticleFileContents readParticleFile(const std::filesystem::path& file) {

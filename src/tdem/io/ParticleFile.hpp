@@ -15,8 +15,12 @@
 // f_Temp[0]) are used when present; other columns (type, fx, mass, ...) are ignored and listed in
 // ParticleFileContents::ignored_columns. Scaled coordinates (xs) are refused.
 //
+// Yade text (`yade.export.text`, `ymport.text`): a first line `#format x_y_z_r`, then one sphere
+// per line as blank-separated `x y z r`; other '#' lines are comments.
+//
 // The format is detected from the content: a file whose first non-blank line starts with "ITEM:"
-// is a dump, anything else CSV. Particles keep the file's row order; each gets material 0.
+// is a dump, with "#format" a Yade text file, anything else CSV. Particles keep the file's row
+// order; each gets material 0.
 
 #include "tdem/core/Particles.hpp"
 #include "tdem/core/Vec3.hpp"
@@ -29,7 +33,7 @@
 
 namespace tdem {
 
-enum class ParticleFileFormat { Csv, LammpsDump };
+enum class ParticleFileFormat { Csv, LammpsDump, YadeText };
 
 /// An axis-aligned box [m].
 struct Box {
@@ -52,10 +56,11 @@ struct ParticleFileContents {
     std::vector<std::string> ignored_columns; ///< dump columns tdem does not use
 };
 
-/// Reads a CSV file or LIGGGHTS/LAMMPS text dump. Throws tdem::Error naming the file, line,
-/// column and what is wrong: missing or unknown columns, a wrong number of fields, text that is
-/// not a number, NaN/inf, a radius <= 0, a temperature < 0 (0 K means not set), duplicate ids, a
-/// declared atom count that does not match the rows, a truncated file, or no particles at all.
+/// Reads a CSV file, LIGGGHTS/LAMMPS text dump or Yade text file. Throws tdem::Error naming the
+/// file, line, column and what is wrong: missing or unknown columns, a wrong number of fields, text
+/// that is not a number, NaN/inf, a radius <= 0, a temperature < 0 (0 K means not set), duplicate
+/// ids, a declared atom count that does not match the rows, a truncated file, or no particles at
+/// all.
 ParticleFileContents readParticleFile(const std::filesystem::path& file);
 
 /// As readParticleFile, from text; `source_name` names it in errors.

@@ -154,6 +154,16 @@ TEST(ParticleFile, CsvColumnsInAnyOrderWithCommentsAndCrlf) {
     EXPECT_EQ(crlf.particles.radius[1], 0.25);
 }
 
+TEST(ParticleFile, ReadsYadeText) {
+    const ParticleFileContents read = parseParticleText(
+        "#format x_y_z_r\n# exported by yade\n0.01 0.02 0.03 0.002\n-1e-3\t0 4.5e-3 0.0025\n",
+        "yade.txt");
+    EXPECT_EQ(read.format, ParticleFileFormat::YadeText);
+    ASSERT_EQ(read.particles.size(), 2u);
+    EXPECT_EQ(read.particles.position[1], (Vec3{-1e-3, 0.0, 4.5e-3}));
+    EXPECT_EQ(read.particles.radius[1], 0.0025);
+}
+
 TEST(ParticleFile, DumpWithDiameterAndLiggghtsTemperature) {
     const ParticleFileContents read = parseParticleText(
         "ITEM: TIMESTEP\n5\nITEM: NUMBER OF ATOMS\n1\nITEM: ATOMS id x y z diameter f_Temp[0]\n"
@@ -205,6 +215,12 @@ const BadParticles bad_particle_files[] = {
      "x,y,z,radius,temperature\n0,0,0,1,-1\n",
      2,
      {"'temperature'", "absolute temperature >= 0"}},
+    {"no header line", "0.1,0.2,0.3,0.002\n", 1, {"holds numbers, not column names"}},
+    {"Yade with attributes", "#format x_y_z_r_attrs\n0 0 0 1 5\n", 1, {"x_y_z_r_attrs"}},
+    {"Yade row too long",
+     "#format x_y_z_r\n0 0 0 1\n0 0 0 1 2\n",
+     3,
+     {"expected 4 fields", "got 5"}},
     {"semicolons", "x;y;z;radius\n", 1, {"unknown column(s) x;y;z;radius", "not semicolons"}},
     {"too few fields", "x,y,z,radius\n0,0,0\n", 2, {"expected 4 fields", "got 3"}},
     {"too many fields", "x,y,z,radius\n0,0,0,1,2\n", 2, {"expected 4 fields", "got 5"}},
