@@ -1,24 +1,61 @@
 // The command line: parse arguments, load the case, hand it to the pipeline. No physics here.
 #include "tdem/core/Error.hpp"
+#include "tdem/io/CaseFile.hpp"
+#include "tdem/workflow/Pipeline.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
 #include <cstdio>
+#include <exception>
+#include <string>
 
 int main(int argc, char** argv) {
-    CLI::App app{"tdem: thermal discrete element method for granular beds"};
+    CLI::App app{"tdem: thermal discrete element method for granular beds.\n"
+                 "Without a subcommand it runs the built-in default case (a small version of the\n"
+                 "paper's study) into ./tdem-out/."};
     app.set_version_flag("--version", TDEM_VERSION);
+    app.require_subcommand(0, 1);
+
+    tdem::RunOptions options;
+    std::string case_file;
+    auto add_run_options = [&](CLI::App* command) {
+        command->add_option("-o,--output", options.output_dir,
+                            "output folder (default: the case's output.dir)");
+        command->add_option("-j,--threads", options.threads, "OpenMP threads (default: all)")
+            ->check(CLI::PositiveNumber);
+        command->add_flag("-q,--quiet", options.quiet, "no progress lines");
+    };
+    add_run_options(&app);
+
+    CLI::App* run = app.add_subcommand("run", "run the stages of a case file");
+    run->add_option("CASE", case_file, "case file (TOML)")->required()->check(CLI::ExistingFile);
+    add_run_options(run);
+
+    CLI::App* check = app.add_subcommand("check", "validate a case file and print derived numbers");
+    check->add_option("CASE", case_file, "case file (TOML)")->required()->check(CLI::ExistingFile);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e);
     }
     try {
-        fmt::print("tdem {}\n", TDEM_VERSION);
+        if (*check) {
+            const tdem::CaseConfig config = tdem::loadCaseFile(case_file);
+            fmt::print("{}", tdem::describeCase(config));
+            fmt::print("{}: valid\n", case_file);
+            return 0;
+        }
+        const tdem::CaseConfig config =
+            *run ? tdem::loadCaseFile(case_file) : tdem::defaultCase();
+        tdem::runCase(config, options);
         return 0;
     } catch (const tdem::Error& e) {
         fmt::print(stderr, "tdem: error: {}\n", e.what());
         return 1;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "tdem: unexpected error: {}\n", e.what());
+        return 2;
     }
 }

@@ -5,13 +5,13 @@
 
 namespace tdem {
 
-SettleResult settle(DemSolver& solver, const SettleSettings& settings, Progress& progress) {
+SettleResult settle(DemSolver& solver, const SettleSettings& settings, Progress& progress,
+                    const std::function<void()>& on_check) {
     const Particles& particles = solver.particles();
     const double n = static_cast<double>(std::max<std::size_t>(particles.localCount(), 1));
     const double start = solver.time();
     const std::uint64_t first_step = solver.stepCount();
     const std::uint64_t interval = std::max<std::uint64_t>(settings.check_interval, 1);
-    const std::uint64_t min_steps = std::max<std::uint64_t>(interval, 1000);
     SettleResult result;
     progress.start("settle", settings.max_time);
     for (;;) {
@@ -20,7 +20,10 @@ SettleResult settle(DemSolver& solver, const SettleSettings& settings, Progress&
         result.steps = solver.stepCount() - first_step;
         result.kinetic_energy_per_particle = particles.kineticEnergy() / n;
         progress.update(result.time, solver.stepCount(), result.time / settings.max_time);
-        if (result.steps >= min_steps &&
+        if (on_check) {
+            on_check();
+        }
+        if (result.time >= settings.min_time &&
             result.kinetic_energy_per_particle < settings.kinetic_energy_per_particle) {
             result.settled = true;
             break;

@@ -4,6 +4,7 @@
 #include "tdem/workflow/Progress.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 namespace tdem {
@@ -11,6 +12,7 @@ namespace tdem {
 struct SettleSettings {
     double max_time = 1.0;                     ///< stop after this much simulated time [s]
     double kinetic_energy_per_particle = 1e-9; ///< settled below this mean kinetic energy [J]
+    double min_time = 0.0;                     ///< no check before this time: spheres start at rest [s]
     std::uint64_t check_interval = 1000;       ///< steps between checks
 };
 
@@ -25,9 +27,10 @@ struct SettleResult {
     }
 };
 
-/// Runs the DEM until the bed is at rest (mean kinetic energy below the threshold) or the time
-/// cap; says which ended it. The check skips the first 1000 steps so a bed inserted at rest is
-/// not taken as settled before it has fallen.
-SettleResult settle(DemSolver& solver, const SettleSettings& settings, Progress& progress);
+/// Runs the DEM until the bed is at rest (mean kinetic energy below the threshold, checked every
+/// check_interval steps after min_time) or the time cap; says which ended it. `on_check` (may be
+/// empty) is called at every check, e.g. to write a frame.
+SettleResult settle(DemSolver& solver, const SettleSettings& settings, Progress& progress,
+                    const std::function<void()>& on_check = {});
 
 } // namespace tdem

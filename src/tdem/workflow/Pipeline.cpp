@@ -1,0 +1,318 @@
+#include "tdem/workflow/Pipeline.hpp"
+
+#include "tdem/analysis/BulkRegion.hpp"
+#include "tdem/analysis/ContactStatistics.hpp"
+#include "tdem/core/Error.hpp"
+#include "tdem/io/AtomicFile.hpp"
+#include "tdem/io/CaseFile.hpp"
+#include "tdem/io/Csv.hpp"
+#include "tdem/io/Json.hpp"
+#include "tdem/io/ParticleFile.hpp"
+#include "tdem/io/Vtk.hpp"
+#include "tdem/neighbor/ContactSearch.hpp"
+#include "tdem/solver/DemSolver.hpp"
+#include "tdem/workflow/Compress.hpp"
+#include "tdem/workflow/Insertion.hpp"
+#include "tdem/workflow/Settle.hpp"
+
+#include <fmt/core.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+namespace tdem {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Everything a run holds: the bed, its container, materials (0: particles, 1: walls).
+struct Bed {
+    Particles particles;
+    Walls walls;
+    std::vector<Material> materials;
+};
+
+std::vector<Material> caseMaterials(const CaseConfig& config) {
+    return {config.material, config.wall_material.value_or(config.material)};
+}
+
+Bed makeBed(const CaseConfig& config) {
+    Bed bed;
+    bed.materials = caseMaterials(config);
+    const ContainerConfig& container = config.container;
+    if (config.particles.file) {
+        bed.particles = readParticleFile(*config.particles.file).particles;
+    } else {
+        const ParticlesConfig& p = config.particles;
+        const double height = insertionHeight(p.count, p.radius, container.radius,
+                                              p.insertion_solid_fraction);
+        if (container.type == ContainerType::Cylinder && height > container.height) {
+            throw Error({config.source.string(), 0, "container.height"},
+                        fmt::format("{} spheres at insertion solid fraction {} need a {:.4g} m "
+                                    "tall region but the container is {:.4g} m: raise "
+                                    "container.height or particles.insertion_solid_fraction",
+                                    p.count, p.insertion_solid_fraction, height, container.height));
+        }
+        insertRandomSpheres(bed.particles, p.count, p.radius, {container.radius, 0.0, height},
+                            p.seed, 0, config.heat ? config.heat->initial_temperature : 0.0);
+    }
+    if (container.type == ContainerType::Cylinder) {
+        bed.walls = cylinderContainer(container.radius, container.plate_z.value_or(container.height),
+                                      1);
+    }
+    return bed;
+}
+
+DemSolver makeSolver(const CaseConfig& config, Bed& bed) {
+    const auto [min_r, max_r] =
+        std::minmax_element(bed.particles.radius.begin(), bed.particles.radius.end());
+    DemSettings settings;
+    settings.gravity = config.simulation.gravity;
+    settings.dt = mechanicalTimeStep(config.simulation, config.material, *min_r);
+    settings.skin = neighborSkin(config.simulation, *max_r);
+    return DemSolver(bed.particles, bed.walls, bed.materials, settings);
+}
+
+std::uint64_t stepsFor(double duration, double dt) {
+    return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(duration / dt)));
+}
+
+double plateHeight(const Walls& walls) {
+    const auto plate = walls.find("plate");
+    return plate ? std::get<PlaneWall>(walls.walls[*plate].shape).point.z : 0.0;
+}
+
+/// Bulk packing numbers of the current bed: solid fraction and coordination away from the walls
+/// (a 2R margin), between the floor and the top of the bed (the plate if it touches).
+Json packingSummary(const CaseConfig& config, const DemSolver& solver) {
+    const Particles& p = solver.particles();
+    double top = 0.0;
+    double max_radius = 0.0;
+    for (std::size_t i = 0; i < p.localCount(); ++i) {
+        top = std::max(top, p.position[i].z + p.radius[i]);
+        max_radius = std::max(max_radius, p.radius[i]);
+    }
+    PairContacts pairs;
+    WallContacts wall_contacts;
+    solver.contacts(pairs, wall_contacts);
+    Json summary = Json::object();
+    summary["particles"] = p.localCount();
+    summary["contacts"] = pairs.size();
+    summary["wall_contacts"] = wall_contacts.size();
+    summary["bed_top"] = top;
+    summary["max_relative_overlap"] = solver.maxRelativeOverlap();
+    if (config.container.type == ContainerType::Cylinder) {
+        const BulkRegion bulk{0.0, top, 0.0, 0.0, config.container.radius, 2.0 * max_radius};
+        if (bulk.volume() > 0.0) {
+            summary["solid_fraction"] = bulkSolidFraction(p, bulk);
+            summary["coordination"] = meanCoordination(p, pairs, bulk);
+        }
+    }
+    summary["coordination_all"] = meanCoordination(p.localCount(), pairs);
+    return summary;
+}
+
+/// One stage's output folder with its state.csv, summary.json and optional ParaView series.
+class StageOutput {
+public:
+    StageOutput(fs::path dir, bool vtk) : m_dir(std::move(dir)) {
+        fs::create_directories(m_dir);
+        if (vtk) {
+            m_vtk.emplace(m_dir, "frames");
+        }
+    }
+    const fs::path& dir() const noexcept { return m_dir; }
+    void frame(const Particles& particles, double time) {
+        if (m_vtk) {
+            m_vtk->append(particles, time);
+        }
+    }
+    void save(const Particles& particles, const Json& summary) const {
+        writeParticlesCsv(m_dir / "state.csv", particles);
+        writeJsonFile(m_dir / "summary.json", summary);
+    }
+
+private:
+    fs::path m_dir;
+    std::optional<VtkSeries> m_vtk;
+};
+
+std::string pressureLabel(double pascal) { return fmt::format("p{:g}", pascal / 1e5); }
+
+} // namespace
+
+void runCase(const CaseConfig& config, const RunOptions& options) {
+    const fs::path out = options.output_dir.empty() ? config.output.dir : options.output_dir;
+    const int threads = options.threads > 0 ? options.threads : config.simulation.threads;
+    if (threads > 0) {
+        omp_set_num_threads(threads);
+    }
+    fs::create_directories(out);
+    writeFileAtomic(out / "case.toml", toToml(config));
+    Progress progress(options.quiet);
+    const auto run_start = Clock::now();
+
+    Bed bed = makeBed(config);
+    DemSolver solver = makeSolver(config, bed);
+    Json study = Json::object();
+    study["case"] = config.source.string();
+    study["particles"] = bed.particles.localCount();
+    study["dt"] = solver.dt();
+    study["rayleigh_time"] = rayleighTime(bed.particles, bed.materials);
+    study["threads"] = omp_get_max_threads();
+
+    if (config.settle) {
+        const auto start = Clock::now();
+        StageOutput output(out / "settle", config.output.vtk);
+        const double dt = solver.dt();
+        const SettleSettings settings{config.settle->max_time,
+                                      config.settle->kinetic_energy_per_particle,
+                                      config.settle->min_time,
+                                      stepsFor(config.settle->check_interval, dt)};
+        const std::uint64_t frame_every =
+            stepsFor(config.output.vtk_interval, dt);
+        std::uint64_t last_frame = 0;
+        const SettleResult result = settle(solver, settings, progress, [&] {
+            if (solver.stepCount() - last_frame >= frame_every) {
+                output.frame(bed.particles, solver.time());
+                last_frame = solver.stepCount();
+            }
+        });
+        output.frame(bed.particles, solver.time());
+        Json summary = packingSummary(config, solver);
+        summary["ended_by"] = result.endedBy();
+        summary["settled"] = result.settled;
+        summary["time"] = result.time;
+        summary["steps"] = result.steps;
+        summary["kinetic_energy_per_particle"] = result.kinetic_energy_per_particle;
+        summary["wall_time_s"] = secondsSince(start);
+        output.save(bed.particles, summary);
+        study["settle"] = summary;
+    }
+
+    if (config.simulate) {
+        const auto start = Clock::now();
+        StageOutput output(out / "simulate", config.output.vtk);
+        const std::uint64_t steps = stepsFor(config.simulate->duration, solver.dt());
+        const std::uint64_t chunk = std::max<std::uint64_t>(1, steps / 100);
+        progress.start("simulate", config.simulate->duration);
+        for (std::uint64_t done = 0; done < steps;) {
+            const std::uint64_t now = std::min(chunk, steps - done);
+            solver.run(now);
+            done += now;
+            progress.update(solver.time(), solver.stepCount(),
+                            static_cast<double>(done) / static_cast<double>(steps));
+        }
+        progress.finish(fmt::format("{} steps", steps));
+        output.frame(bed.particles, solver.time());
+        Json summary = packingSummary(config, solver);
+        summary["time"] = solver.time();
+        summary["kinetic_energy_per_particle"] =
+            bed.particles.kineticEnergy() / static_cast<double>(bed.particles.localCount());
+        summary["wall_time_s"] = secondsSince(start);
+        output.save(bed.particles, summary);
+        study["simulate"] = summary;
+    }
+
+    if (config.compress) {
+        const auto start = Clock::now();
+        const CompressConfig& c = *config.compress;
+        StageOutput output(out / "compress", config.output.vtk);
+        CompressSettings settings;
+        settings.plate_speed = c.plate_speed;
+        settings.target_pressures = c.target_pressures;
+        settings.relax_time = c.stop_at_targets ? c.relax_time : 0.0;
+        settings.container_radius = config.container.radius;
+        settings.start_gap = c.start_gap;
+        settings.record_interval = stepsFor(c.record_interval, solver.dt());
+        Json beds = Json::array();
+        auto stage_start = Clock::now();
+        const CompressResult result = compress(solver, settings, progress, [&](const TargetReached& t) {
+            StageOutput bed_output(output.dir() / pressureLabel(t.target_pressure), false);
+            Json summary = packingSummary(config, solver);
+            summary["target_pressure"] = t.target_pressure;
+            summary["pressure"] = t.plate.pressure;
+            summary["force"] = t.plate.force;
+            summary["plate_z"] = t.plate.plate_z;
+            summary["height_decrease"] = t.height_decrease;
+            summary["time"] = t.plate.time;
+            summary["wall_time_s"] = secondsSince(stage_start);
+            stage_start = Clock::now();
+            bed_output.save(bed.particles, summary);
+            output.frame(bed.particles, solver.time());
+            beds.push(summary);
+        });
+        CsvTable plate({"time", "plate_z", "force", "pressure"});
+        for (const PlateSample& s : result.plate_curve) {
+            plate.addRow({s.time, s.plate_z, s.force, s.pressure});
+        }
+        plate.write(output.dir() / "plate.csv");
+        Json summary = Json::object();
+        summary["first_contact_plate_z"] = result.first_contact_plate_z;
+        summary["beds"] = beds;
+        summary["wall_time_s"] = secondsSince(start);
+        writeJsonFile(output.dir() / "summary.json", summary);
+        study["compress"] = summary;
+    }
+
+    study["plate_z"] = plateHeight(bed.walls);
+    study["wall_time_s"] = secondsSince(run_start);
+    writeJsonFile(out / "summary.json", study);
+}
+
+std::string describeCase(const CaseConfig& config) {
+    const Material& m = config.material;
+    std::string text;
+    auto line = [&](std::string_view name, const std::string& value) {
+        text += fmt::format("{:<34} {}\n", fmt::format("{}:", name), value);
+    };
+    line("case", config.source.string());
+    double radius = config.particles.radius;
+    std::size_t count = config.particles.count;
+    if (config.particles.file) {
+        const Particles p = readParticleFile(*config.particles.file).particles;
+        count = p.size();
+        radius = *std::min_element(p.radius.begin(), p.radius.end());
+        line("particle file", fmt::format("{} ({} spheres)", config.particles.file->string(), count));
+    }
+    const double t_r = rayleighTime(m, radius);
+    const double dt = mechanicalTimeStep(config.simulation, m, radius);
+    line("Rayleigh time t_R", fmt::format("{:.4g} s (smallest sphere, R = {:.4g} m)", t_r, radius));
+    line("mechanical dt", fmt::format("{:.4g} s = {:.3g} t_R{}", dt, dt / t_r,
+                                      dt > 0.3 * t_r ? "  WARNING: above 0.3 t_R" : ""));
+    if (config.container.type == ContainerType::Cylinder) {
+        const double area = std::numbers::pi * config.container.radius * config.container.radius;
+        const double volume = static_cast<double>(count) * sphereVolume(radius);
+        line("expected bed height (phi = 0.60)", fmt::format("{:.4g} m", volume / (0.60 * area)));
+        if (!config.particles.file) {
+            line("insertion height",
+                 fmt::format("{:.4g} m (container {:.4g} m)",
+                             insertionHeight(count, radius, config.container.radius,
+                                             config.particles.insertion_solid_fraction),
+                             config.container.height));
+        }
+    }
+    if (config.settle) {
+        line("settle steps (at most)", fmt::format("{}", stepsFor(config.settle->max_time, dt)));
+    }
+    if (config.simulate) {
+        line("simulate steps", fmt::format("{}", stepsFor(config.simulate->duration, dt)));
+    }
+    if (config.compress) {
+        // The plate travels about the height decrease, a few percent of the bed for these loads.
+        line("compress steps per mm of plate travel",
+             fmt::format("{}", stepsFor(1e-3 / config.compress->plate_speed, dt)));
+    }
+    return text;
+}
+
+} // namespace tdem

@@ -1,0 +1,23 @@
+#pragma once
+
+#include "tdem/workflow/CaseConfig.hpp"
+
+#include <filesystem>
+
+namespace tdem {
+
+/// What the command line adds to a case.
+struct RunOptions {
+    std::filesystem::path output_dir; ///< empty: the case's output.dir
+    int threads = 0;                  ///< 0: the case's simulation.threads, then OpenMP's default
+    bool quiet = false;               ///< no progress lines
+};
+
+/// Runs the stages of a case in order (settle, simulate, compress, heat: those present), writing
+/// DIR/<stage>/... and DIR/summary.json as SPEC section 7 lays out. Throws tdem::Error.
+void runCase(const CaseConfig& config, const RunOptions& options);
+
+/// Derived numbers of a case for `tdem check`: one "name: value" per line.
+std::string describeCase(const CaseConfig& config);
+
+} // namespace tdem
