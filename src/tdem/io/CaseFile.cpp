@@ -797,6 +797,10 @@ CaseConfig parseCaseString(std::string_view toml_text, const std::string& source
 }
 
 CaseConfig loadCaseFile(const std::filesystem::path& file) {
+    std::error_code ignored;
+    if (std::filesystem::is_directory(file, ignored)) {
+        throw Error(ErrorContext{file.string(), 0, ""}, "is a folder, not a case file");
+    }
     std::ifstream in(file, std::ios::binary);
     if (!in) {
         throw Error(ErrorContext{file.string(), 0, ""}, "cannot open the case file for reading");

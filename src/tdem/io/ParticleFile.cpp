@@ -435,6 +435,10 @@ ParticleFileContents parseParticleText(std::string_view text, const std::string&
 }
 
 ParticleFileContents readParticleFile(const std::filesystem::path& file) {
+    std::error_code ignored;
+    if (std::filesystem::is_directory(file, ignored)) {
+        throw Error(ErrorContext{file.string(), 0, ""}, "is a folder, not a particle file");
+    }
     std::ifstream in(file, std::ios::binary);
     if (!in) {
         throw Error(ErrorContext{file.string(), 0, ""}, "cannot open the particle file");

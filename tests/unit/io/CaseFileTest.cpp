@@ -258,6 +258,12 @@ TEST(CaseFile, MissingFileIsANamedError) {
     }
 }
 
+TEST(CaseFile, FolderIsNotACaseFile) {
+    // An ifstream opens a folder and reads nothing: without a check it would parse as an empty
+    // (valid) case.
+    EXPECT_THROW(loadCaseFile(source_dir / "cases"), Error);
+}
+
 TEST(CaseFile, DefaultCaseIsCasesSmallToml) {
     const CaseConfig small = loadCaseFile(source_dir / "cases" / "small.toml");
     CaseConfig built_in = defaultCase();

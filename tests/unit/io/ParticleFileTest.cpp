@@ -277,6 +277,10 @@ const BadParticles bad_particle_files[] = {
 
 INSTANTIATE_TEST_SUITE_P(Table, BadParticleFile, testing::ValuesIn(bad_particle_files));
 
+TEST(ParticleFile, FolderIsNotAParticleFile) {
+    EXPECT_THROW(readParticleFile(data_dir), Error);
+}
+
 TEST(ParticleFile, MissingFileIsANamedError) {
     try {
         readParticleFile("/nonexistent/bed.csv");
