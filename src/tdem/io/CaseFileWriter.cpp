@@ -1,0 +1,167 @@
+// The resolved case as TOML (`tdem check`, checkpoints): every key, defaults filled in.
+#include "tdem/io/CaseFile.hpp"
+#include "tdem/io/Numbers.hpp"
+
+#include <fmt/core.h>
+#include <string>
+#include <vector>
+
+namespace tdem {
+namespace {
+
+std::string quoted(std::string_view text) {
+    std::string out = "\"";
+    for (const char c : text) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+        } else if (static_cast<unsigned char>(c) < 0x20) {
+            out += fmt::format("\\u{:04X}", static_cast<unsigned>(c));
+        } else {
+            out += c;
+        }
+    }
+    return out + "\"";
+}
+
+std::string tomlNumber(double value) {
+    std::string text = formatShortest(value);
+    // "2500" would read back as an integer; keep floats looking like floats.
+    if (text.find_first_of(".eEn") == std::string::npos) {
+        text += ".0";
+    }
+    return text;
+}
+
+std::string tomlArray(const std::vector<double>& values) {
+    std::string out = "[";
+    for (std::size_t k = 0; k < values.size(); ++k) {
+        out += (k ? ", " : "") + tomlNumber(values[k]);
+    }
+    return out + "]";
+}
+
+class TomlWriter {
+public:
+    void section(std::string_view name) {
+        m_out += fmt::format("{}[{}]\n", m_out.empty() ? "" : "\n", name);
+    }
+    void number(std::string_view key, double value) { line(key, tomlNumber(value)); }
+    void number(std::string_view key, const std::optional<double>& value, std::string_view absent) {
+        if (value) {
+            number(key, *value);
+        } else {
+            m_out += fmt::format("# {} not set: {}\n", key, absent);
+        }
+    }
+    void integer(std::string_view key, long long value) { line(key, fmt::format("{}", value)); }
+    void boolean(std::string_view key, bool value) { line(key, value ? "true" : "false"); }
+    void string(std::string_view key, std::string_view value) { line(key, quoted(value)); }
+    void array(std::string_view key, const std::vector<double>& values) {
+        line(key, tomlArray(values));
+    }
+    void material(const Material& m) {
+        number("density", m.density);
+        number("youngs_modulus", m.youngs_modulus);
+        number("poisson_ratio", m.poisson_ratio);
+        number("restitution", m.restitution);
+        number("friction", m.friction);
+        number("conductivity", m.conductivity);
+        number("heat_capacity", m.heat_capacity);
+    }
+    std::string text() && { return std::move(m_out); }
+
+private:
+    void line(std::string_view key, std::string_view value) {
+        m_out += fmt::format("{} = {}\n", key, value);
+    }
+    std::string m_out;
+};
+
+} // namespace
+
+std::string toToml(const CaseConfig& c) {
+    TomlWriter w;
+    w.section("material");
+    w.material(c.material);
+    if (c.wall_material) {
+        w.section("wall_material");
+        w.material(*c.wall_material);
+    }
+    w.section("container");
+    w.string("type", toString(c.container.type));
+    w.number("radius", c.container.radius);
+    w.number("height", c.container.height);
+    w.number("plate_z", c.container.plate_z, "no plate until compress places one");
+    w.section("particles");
+    if (c.particles.file) {
+        w.string("file", c.particles.file->string());
+    } else {
+        w.integer("count", static_cast<long long>(c.particles.count));
+        w.number("radius", c.particles.radius);
+        w.number("insertion_solid_fraction", c.particles.insertion_solid_fraction);
+        w.number("initial_speed", c.particles.initial_speed);
+    }
+    w.integer("seed", static_cast<long long>(c.particles.seed));
+    w.section("simulation");
+    w.array("gravity", {c.simulation.gravity.x, c.simulation.gravity.y, c.simulation.gravity.z});
+    if (c.simulation.dt) {
+        w.number("dt", *c.simulation.dt);
+    } else {
+        w.number("dt_fraction", c.simulation.dt_fraction);
+    }
+    w.integer("threads", c.simulation.threads);
+    w.number("neighbor_skin", c.simulation.neighbor_skin, "0.1 particle diameters");
+    if (c.settle) {
+        w.section("settle");
+        w.number("max_time", c.settle->max_time);
+        w.number("kinetic_energy_per_particle", c.settle->kinetic_energy_per_particle);
+        w.number("min_time", c.settle->min_time);
+        w.number("check_interval", c.settle->check_interval);
+    }
+    if (c.simulate) {
+        w.section("simulate");
+        w.number("duration", c.simulate->duration);
+    }
+    if (c.compress) {
+        w.section("compress");
+        w.number("plate_speed", c.compress->plate_speed);
+        w.array("target_pressures", c.compress->target_pressures);
+        w.boolean("stop_at_targets", c.compress->stop_at_targets);
+        w.number("relax_time", c.compress->relax_time);
+        w.number("start_gap", c.compress->start_gap);
+        w.number("record_interval", c.compress->record_interval);
+    }
+    if (c.heat) {
+        const HeatConfig& h = *c.heat;
+        w.section("heat");
+        w.boolean("coupled", h.coupled);
+        w.integer("every_n_steps", h.every_n_steps);
+        w.string("model", toString(h.model));
+        w.string("contact_radius", toString(h.contact_radius));
+        w.string("solver", toString(h.solver));
+        w.string("scheme", toString(h.scheme));
+        if (h.model == ConductanceModel::KianiJalali) {
+            w.number("lambda", h.lambda, "-0.6846");
+        } else if (h.model != ConductanceModel::BatchelorOBrien) {
+            w.number("beta", h.beta, "the model's default");
+        }
+        w.number("bottom_temperature", h.bottom_temperature);
+        w.number("top_temperature", h.top_temperature);
+        w.number("initial_temperature", h.initial_temperature);
+        w.number("duration", h.duration);
+        w.number("dt", h.dt);
+        w.array("profile_times", h.profile_times);
+        w.integer("bins", h.bins);
+        w.number("probe_interval", h.probe_interval);
+    }
+    w.section("output");
+    w.string("dir", c.output.dir.string());
+    w.boolean("vtk", c.output.vtk);
+    w.number("vtk_interval", c.output.vtk_interval);
+    w.number("progress_interval", c.output.progress_interval);
+    w.number("checkpoint_interval", c.output.checkpoint_interval);
+    return std::move(w).text();
+}
+
+} // namespace tdem
