@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <sstream>
 #include <toml++/toml.h>
 #include <utility>
@@ -532,37 +533,10 @@ void checkAcrossSections(const CaseConfig& c, Section& container, Section& parti
                     "(tdem places the plate itself over beds it inserts)");
 }
 
-/// The keys of section `name`, from its reader run on an absent table (all defaults valid).
-std::vector<std::string> keysOfSection(std::string_view name) {
-    static const std::string no_file;
-    Section s(nullptr, std::string(name), no_file);
-    CaseConfig c;
-    if (name == "material" || name == "wall_material") {
-        readMaterial(s, c.material);
-    } else if (name == "container") {
-        readContainer(s, c.container);
-    } else if (name == "particles") {
-        readParticles(s, c.particles, {});
-    } else if (name == "simulation") {
-        readSimulation(s, c.simulation);
-    } else if (name == "settle") {
-        readSettle(s, c.settle.emplace());
-    } else if (name == "simulate") {
-        readSimulate(s, c.simulate.emplace());
-    } else if (name == "compress") {
-        readCompress(s, c.compress.emplace());
-    } else if (name == "heat") {
-        readHeat(s, c.heat.emplace());
-    } else if (name == "output") {
-        readOutput(s, c.output);
-    }
-    return s.knownKeys();
-}
-
 std::string sectionsWithKey(std::string_view key, std::string_view except) {
     std::vector<std::string> found;
     for (const std::string_view name : section_names) {
-        const std::vector<std::string> keys = keysOfSection(name);
+        const std::vector<std::string> keys = caseFileKeys(name);
         if (name != except && std::find(keys.begin(), keys.end(), key) != keys.end()) {
             found.push_back(fmt::format("[{}]", name));
         }
@@ -646,6 +620,45 @@ std::string_view toString(HeatSolverKind solver) noexcept {
 }
 std::string_view toString(ImplicitScheme scheme) noexcept {
     return nameOf(scheme_names, scheme);
+}
+
+// The section readers run on an absent table list their keys (all defaults are valid).
+std::vector<std::string> caseFileKeys(std::string_view name) {
+    static const std::string no_file;
+    Section s(nullptr, std::string(name), no_file);
+    CaseConfig c;
+    if (name == "material" || name == "wall_material") {
+        readMaterial(s, c.material);
+    } else if (name == "container") {
+        readContainer(s, c.container);
+    } else if (name == "particles") {
+        readParticles(s, c.particles, {});
+    } else if (name == "simulation") {
+        readSimulation(s, c.simulation);
+    } else if (name == "settle") {
+        readSettle(s, c.settle.emplace());
+    } else if (name == "simulate") {
+        readSimulate(s, c.simulate.emplace());
+    } else if (name == "compress") {
+        readCompress(s, c.compress.emplace());
+    } else if (name == "heat") {
+        readHeat(s, c.heat.emplace());
+    } else if (name == "output") {
+        readOutput(s, c.output);
+    }
+    // Vec3 and array reads note their key twice.
+    std::vector<std::string> keys = s.knownKeys();
+    std::vector<std::string> unique;
+    for (std::string& key : keys) {
+        if (std::find(unique.begin(), unique.end(), key) == unique.end()) {
+            unique.push_back(std::move(key));
+        }
+    }
+    return unique;
+}
+
+std::span<const std::string_view> caseFileSections() noexcept {
+    return section_names;
 }
 
 CaseConfig parseCaseString(std::string_view toml_text, const std::string& source_name,

@@ -8,8 +8,10 @@
 #include "tdem/workflow/CaseConfig.hpp"
 
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace tdem {
 
@@ -33,6 +35,12 @@ std::string_view defaultCaseToml();
 /// optional keys as comments). Numbers are written in the shortest form that reads back
 /// exactly, so parseCaseString(toToml(c)) reproduces c.
 std::string toToml(const CaseConfig& config);
+
+/// The case file's sections, in stage order ("material", "wall_material", ..., "output").
+std::span<const std::string_view> caseFileSections() noexcept;
+
+/// The keys of one section, in reading order (empty for an unknown section).
+std::vector<std::string> caseFileKeys(std::string_view section);
 
 /// Case-file names of the enumerations (the strings the TOML uses).
 std::string_view toString(ContainerType type) noexcept;

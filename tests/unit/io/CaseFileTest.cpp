@@ -333,6 +333,36 @@ beta = 0.899
     EXPECT_EQ(toToml(again), printed);
 }
 
+TEST(CaseFile, DocsListEveryKeyOfEverySection) {
+    // docs/case-file.md has a "### `[section]`" heading per section and a "| `key` |" table row
+    // per key: the reader and the documentation must name the same keys. [wall_material] has
+    // the keys of [material] and is documented by reference to it.
+    const std::string docs = test::readText(source_dir / "docs" / "case-file.md");
+    for (const std::string_view section : caseFileSections()) {
+        const std::size_t start = docs.find("### `[" + std::string(section) + "]`");
+        ASSERT_NE(start, std::string::npos) << section;
+        if (section == "wall_material") {
+            EXPECT_EQ(caseFileKeys(section), caseFileKeys("material"));
+            continue;
+        }
+        const std::string body = docs.substr(start, docs.find("\n### ", start + 1) - start);
+        for (const std::string& key : caseFileKeys(section)) {
+            EXPECT_NE(body.find("| `" + key + "` |"), std::string::npos)
+                << section << "." << key << " is not documented";
+        }
+        std::size_t rows = 0;
+        for (std::size_t at = body.find("\n| `"); at != std::string::npos;
+             at = body.find("\n| `", at + 1)) {
+            ++rows;
+        }
+        EXPECT_EQ(rows, caseFileKeys(section).size()) << section << " documents other keys";
+    }
+    // SPEC's 10 [heat] keys plus 6 documented extras (every_n_steps, scheme, lambda, beta,
+    // bins, probe_interval).
+    EXPECT_EQ(caseFileKeys("heat").size(), 16u);
+    EXPECT_TRUE(caseFileKeys("no-such-section").empty());
+}
+
 TEST(CaseFile, EnumNamesRoundTrip) {
     for (const ConductanceModel m :
          {ConductanceModel::KianiJalali, ConductanceModel::BatchelorOBrien,
