@@ -5,7 +5,9 @@
 
 #include <filesystem>
 #include <initializer_list>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace tdem {
@@ -30,11 +32,22 @@ public:
     /// Writes text() to `path`, atomically.
     void write(const std::filesystem::path& path) const;
 
+    /// The index of column `name`, if there is one.
+    std::optional<std::size_t> column(std::string_view name) const noexcept;
+
 private:
     void addRow(const double* values, std::size_t count);
 
     std::vector<std::string> m_columns;
     std::vector<double> m_values; ///< row-major
 };
+
+/// Reads a table written by CsvTable (e.g. plate.csv, to continue it on --resume): a header line,
+/// then rows of numbers, one per column. Throws tdem::Error naming the file, line and column of
+/// a field that is not a number or a row of the wrong length.
+CsvTable readCsvTable(const std::filesystem::path& path);
+
+/// As readCsvTable, from text; `source_name` names it in errors.
+CsvTable parseCsvTable(std::string_view text, const std::string& source_name);
 
 } // namespace tdem

@@ -82,8 +82,37 @@ TEST(CsvTable, WritesHeaderAndExactRows) {
     EXPECT_EQ(test::readText(dir / "plate.csv"),
               "time,plate_z,force,pressure\n0,0.10000000000000001,0,0\n"
               "0.0001,0.099999600000000008,0.33333333333333331,2500000\n");
+    const CsvTable again = readCsvTable(dir / "plate.csv");
+    EXPECT_EQ(again.columns(), plate.columns());
+    ASSERT_EQ(again.rows(), 2u);
+    for (std::size_t r = 0; r < 2; ++r) {
+        for (std::size_t c = 0; c < 4; ++c) {
+            EXPECT_EQ(again.at(r, c), plate.at(r, c)); // exact: 17 digits
+        }
+    }
+    EXPECT_EQ(again.column("force"), 2u);
+    EXPECT_FALSE(again.column("torque"));
     EXPECT_THROW(CsvTable({"a,b"}), Error);
     EXPECT_THROW(CsvTable(std::vector<std::string>{}), Error);
+}
+
+TEST(CsvTable, BadTablesNameLineAndColumn) {
+    try {
+        parseCsvTable("time,force\n0,1\n0.1,x\n", "plate.csv");
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_EQ(e.context().line, 3);
+        EXPECT_NE(std::string(e.what()).find("'force': column 2: expected a number, got 'x'"),
+                  std::string::npos)
+            << e.what();
+    }
+    try {
+        parseCsvTable("time,force\n0,1,2\n", "plate.csv");
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_EQ(e.context().line, 2);
+    }
+    EXPECT_THROW(parseCsvTable("\n", "empty.csv"), Error);
 }
 
 } // namespace
