@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <sstream>
 #include <toml++/toml.h>
 #include <utility>
@@ -532,37 +533,10 @@ void checkAcrossSections(const CaseConfig& c, Section& container, Section& parti
                     "(tdem places the plate itself over beds it inserts)");
 }
 
-/// The keys of section `name`, from its reader run on an absent table (all defaults valid).
-std::vector<std::string> keysOfSection(std::string_view name) {
-    static const std::string no_file;
-    Section s(nullptr, std::string(name), no_file);
-    CaseConfig c;
-    if (name == "material" || name == "wall_material") {
-        readMaterial(s, c.material);
-    } else if (name == "container") {
-        readContainer(s, c.container);
-    } else if (name == "particles") {
-        readParticles(s, c.particles, {});
-    } else if (name == "simulation") {
-        readSimulation(s, c.simulation);
-    } else if (name == "settle") {
-        readSettle(s, c.settle.emplace());
-    } else if (name == "simulate") {
-        readSimulate(s, c.simulate.emplace());
-    } else if (name == "compress") {
-        readCompress(s, c.compress.emplace());
-    } else if (name == "heat") {
-        readHeat(s, c.heat.emplace());
-    } else if (name == "output") {
-        readOutput(s, c.output);
-    }
-    return s.knownKeys();
-}
-
 std::string sectionsWithKey(std::string_view key, std::string_view except) {
     std::vector<std::string> found;
     for (const std::string_view name : section_names) {
-        const std::vector<std::string> keys = keysOfSection(name);
+        const std::vector<std::string> keys = caseFileKeys(name);
         if (name != except && std::find(keys.begin(), keys.end(), key) != keys.end()) {
             found.push_back(fmt::format("[{}]", name));
         }
@@ -630,140 +604,6 @@ CaseConfig parseTable(const toml::table& root, const std::string& file,
     return config;
 }
 
-// The built-in default case; cases/small.toml holds the same text (CaseFileTest keeps them equal).
-constexpr std::string_view default_case_toml =
-    R"(# tdem's small case: the paper's study (Kiani-Oshtorjani & Jalali 2019) on a bed small enough
-# to run in a minute or two on 2 cores. `tdem` with no arguments runs exactly this case.
-#
-# What is scaled, and why the physics is kept:
-# - 500 spheres of the paper's radius in a cylinder of radius 15 mm (7.5 radii, paper: 15): a
-#   bed about 4 cm tall instead of 14 cm.
-# - Young's modulus 5e9 Pa instead of 5e10 (10x softer). The Rayleigh time scales as E^-1/2, so
-#   the time step is 3.2x longer. Hertz contacts depend on load only through p/E*: the target
-#   pressures are divided by the same factor 10, so every saved bed has the paper's overlaps
-#   delta/R, contact radii a/R (a/R ~ (p/E)^(1/3)) and hence the same conductances k = 2.07
-#   kappa a and thermal time scales. Compare with the paper at p_paper = 10 p.
-# - The lowest scaled target (2800 Pa) stays above the bed's own weight (rho g H phi ~ 600 Pa),
-#   as the paper's (28000 Pa vs ~2000 Pa) does, so the plate, not gravity, sets the load.
-# - The plate still moves at 4 mm/s: quasi-static, as the elastic wave speed sqrt(E/rho) is
-#   1400 m/s.
-
-[material]
-density = 2500.0
-youngs_modulus = 5.0e9
-poisson_ratio = 0.2
-restitution = 0.865
-friction = 0.3
-conductivity = 205.0
-heat_capacity = 900.0
-
-[container]
-type = "cylinder"
-radius = 0.015
-height = 0.10
-
-[particles]
-count = 500
-radius = 0.002
-seed = 1
-
-[simulation]
-gravity = [0.0, 0.0, -9.81]
-dt_fraction = 0.2
-
-[settle]
-max_time = 1.0
-min_time = 0.1
-kinetic_energy_per_particle = 1.0e-9
-
-[compress]
-plate_speed = 0.004
-target_pressures = [0.028e5, 1.6e5, 8.0e5, 15.5e5, 40.5e5]  # the paper's / 10, see above
-
-[heat]
-model = "kiani-jalali"
-contact_radius = "geometric"
-solver = "explicit"
-bottom_temperature = 500.0
-top_temperature = 400.0
-initial_temperature = 300.0
-duration = 300.0          # the 4 cm bed relaxes over tens of seconds (L^2 scaling)
-dt = 0.01                 # explicit bound C / sum k ~ 0.05 s at the highest load: 4x margin
-profile_times = [5.0, 15.0, 50.0, 150.0]
-
-[output]
-dir = "tdem-out"
-)";
-
-std::string quoted(std::string_view text) {
-    std::string out = "\"";
-    for (const char c : text) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            out += fmt::format("\\u{:04X}", static_cast<unsigned>(c));
-        } else {
-            out += c;
-        }
-    }
-    return out + "\"";
-}
-
-std::string tomlNumber(double value) {
-    std::string text = formatShortest(value);
-    // "2500" would read back as an integer; keep floats looking like floats.
-    if (text.find_first_of(".eEn") == std::string::npos) {
-        text += ".0";
-    }
-    return text;
-}
-
-std::string tomlArray(const std::vector<double>& values) {
-    std::string out = "[";
-    for (std::size_t k = 0; k < values.size(); ++k) {
-        out += (k ? ", " : "") + tomlNumber(values[k]);
-    }
-    return out + "]";
-}
-
-class TomlWriter {
-public:
-    void section(std::string_view name) {
-        m_out += fmt::format("{}[{}]\n", m_out.empty() ? "" : "\n", name);
-    }
-    void number(std::string_view key, double value) { line(key, tomlNumber(value)); }
-    void number(std::string_view key, const std::optional<double>& value, std::string_view absent) {
-        if (value) {
-            number(key, *value);
-        } else {
-            m_out += fmt::format("# {} not set: {}\n", key, absent);
-        }
-    }
-    void integer(std::string_view key, long long value) { line(key, fmt::format("{}", value)); }
-    void boolean(std::string_view key, bool value) { line(key, value ? "true" : "false"); }
-    void string(std::string_view key, std::string_view value) { line(key, quoted(value)); }
-    void array(std::string_view key, const std::vector<double>& values) {
-        line(key, tomlArray(values));
-    }
-    void material(const Material& m) {
-        number("density", m.density);
-        number("youngs_modulus", m.youngs_modulus);
-        number("poisson_ratio", m.poisson_ratio);
-        number("restitution", m.restitution);
-        number("friction", m.friction);
-        number("conductivity", m.conductivity);
-        number("heat_capacity", m.heat_capacity);
-    }
-    std::string text() && { return std::move(m_out); }
-
-private:
-    void line(std::string_view key, std::string_view value) {
-        m_out += fmt::format("{} = {}\n", key, value);
-    }
-    std::string m_out;
-};
-
 } // namespace
 
 std::string_view toString(ContainerType type) noexcept {
@@ -782,6 +622,45 @@ std::string_view toString(ImplicitScheme scheme) noexcept {
     return nameOf(scheme_names, scheme);
 }
 
+// The section readers run on an absent table list their keys (all defaults are valid).
+std::vector<std::string> caseFileKeys(std::string_view name) {
+    static const std::string no_file;
+    Section s(nullptr, std::string(name), no_file);
+    CaseConfig c;
+    if (name == "material" || name == "wall_material") {
+        readMaterial(s, c.material);
+    } else if (name == "container") {
+        readContainer(s, c.container);
+    } else if (name == "particles") {
+        readParticles(s, c.particles, {});
+    } else if (name == "simulation") {
+        readSimulation(s, c.simulation);
+    } else if (name == "settle") {
+        readSettle(s, c.settle.emplace());
+    } else if (name == "simulate") {
+        readSimulate(s, c.simulate.emplace());
+    } else if (name == "compress") {
+        readCompress(s, c.compress.emplace());
+    } else if (name == "heat") {
+        readHeat(s, c.heat.emplace());
+    } else if (name == "output") {
+        readOutput(s, c.output);
+    }
+    // Vec3 and array reads note their key twice.
+    std::vector<std::string> keys = s.knownKeys();
+    std::vector<std::string> unique;
+    for (std::string& key : keys) {
+        if (std::find(unique.begin(), unique.end(), key) == unique.end()) {
+            unique.push_back(std::move(key));
+        }
+    }
+    return unique;
+}
+
+std::span<const std::string_view> caseFileSections() noexcept {
+    return section_names;
+}
+
 CaseConfig parseCaseString(std::string_view toml_text, const std::string& source_name,
                            const std::filesystem::path& base_dir) {
     toml::table root;
@@ -797,6 +676,10 @@ CaseConfig parseCaseString(std::string_view toml_text, const std::string& source
 }
 
 CaseConfig loadCaseFile(const std::filesystem::path& file) {
+    std::error_code ignored;
+    if (std::filesystem::is_directory(file, ignored)) {
+        throw Error(ErrorContext{file.string(), 0, ""}, "is a folder, not a case file");
+    }
     std::ifstream in(file, std::ios::binary);
     if (!in) {
         throw Error(ErrorContext{file.string(), 0, ""}, "cannot open the case file for reading");
@@ -807,98 +690,6 @@ CaseConfig loadCaseFile(const std::filesystem::path& file) {
         throw Error(ErrorContext{file.string(), 0, ""}, "cannot read the case file");
     }
     return parseCaseString(text.str(), file.string(), file.parent_path());
-}
-
-std::string_view defaultCaseToml() {
-    return default_case_toml;
-}
-
-CaseConfig defaultCase() {
-    return parseCaseString(default_case_toml, "<built-in default case>");
-}
-
-std::string toToml(const CaseConfig& c) {
-    TomlWriter w;
-    w.section("material");
-    w.material(c.material);
-    if (c.wall_material) {
-        w.section("wall_material");
-        w.material(*c.wall_material);
-    }
-    w.section("container");
-    w.string("type", toString(c.container.type));
-    w.number("radius", c.container.radius);
-    w.number("height", c.container.height);
-    w.number("plate_z", c.container.plate_z, "no plate until compress places one");
-    w.section("particles");
-    if (c.particles.file) {
-        w.string("file", c.particles.file->string());
-    } else {
-        w.integer("count", static_cast<long long>(c.particles.count));
-        w.number("radius", c.particles.radius);
-        w.number("insertion_solid_fraction", c.particles.insertion_solid_fraction);
-        w.number("initial_speed", c.particles.initial_speed);
-    }
-    w.integer("seed", static_cast<long long>(c.particles.seed));
-    w.section("simulation");
-    w.array("gravity", {c.simulation.gravity.x, c.simulation.gravity.y, c.simulation.gravity.z});
-    if (c.simulation.dt) {
-        w.number("dt", *c.simulation.dt);
-    } else {
-        w.number("dt_fraction", c.simulation.dt_fraction);
-    }
-    w.integer("threads", c.simulation.threads);
-    w.number("neighbor_skin", c.simulation.neighbor_skin, "0.1 particle diameters");
-    if (c.settle) {
-        w.section("settle");
-        w.number("max_time", c.settle->max_time);
-        w.number("kinetic_energy_per_particle", c.settle->kinetic_energy_per_particle);
-        w.number("min_time", c.settle->min_time);
-        w.number("check_interval", c.settle->check_interval);
-    }
-    if (c.simulate) {
-        w.section("simulate");
-        w.number("duration", c.simulate->duration);
-    }
-    if (c.compress) {
-        w.section("compress");
-        w.number("plate_speed", c.compress->plate_speed);
-        w.array("target_pressures", c.compress->target_pressures);
-        w.boolean("stop_at_targets", c.compress->stop_at_targets);
-        w.number("relax_time", c.compress->relax_time);
-        w.number("start_gap", c.compress->start_gap);
-        w.number("record_interval", c.compress->record_interval);
-    }
-    if (c.heat) {
-        const HeatConfig& h = *c.heat;
-        w.section("heat");
-        w.boolean("coupled", h.coupled);
-        w.integer("every_n_steps", h.every_n_steps);
-        w.string("model", toString(h.model));
-        w.string("contact_radius", toString(h.contact_radius));
-        w.string("solver", toString(h.solver));
-        w.string("scheme", toString(h.scheme));
-        if (h.model == ConductanceModel::KianiJalali) {
-            w.number("lambda", h.lambda, "-0.6846");
-        } else if (h.model != ConductanceModel::BatchelorOBrien) {
-            w.number("beta", h.beta, "the model's default");
-        }
-        w.number("bottom_temperature", h.bottom_temperature);
-        w.number("top_temperature", h.top_temperature);
-        w.number("initial_temperature", h.initial_temperature);
-        w.number("duration", h.duration);
-        w.number("dt", h.dt);
-        w.array("profile_times", h.profile_times);
-        w.integer("bins", h.bins);
-        w.number("probe_interval", h.probe_interval);
-    }
-    w.section("output");
-    w.string("dir", c.output.dir.string());
-    w.boolean("vtk", c.output.vtk);
-    w.number("vtk_interval", c.output.vtk_interval);
-    w.number("progress_interval", c.output.progress_interval);
-    w.number("checkpoint_interval", c.output.checkpoint_interval);
-    return std::move(w).text();
 }
 
 } // namespace tdem

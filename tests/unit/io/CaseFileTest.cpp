@@ -258,6 +258,12 @@ TEST(CaseFile, MissingFileIsANamedError) {
     }
 }
 
+TEST(CaseFile, FolderIsNotACaseFile) {
+    // An ifstream opens a folder and reads nothing: without a check it would parse as an empty
+    // (valid) case.
+    EXPECT_THROW(loadCaseFile(source_dir / "cases"), Error);
+}
+
 TEST(CaseFile, DefaultCaseIsCasesSmallToml) {
     const CaseConfig small = loadCaseFile(source_dir / "cases" / "small.toml");
     CaseConfig built_in = defaultCase();
@@ -325,6 +331,36 @@ beta = 0.899
               (std::vector<double>{1e-300, 0.1, 0.30000000000000004, 4.05e7}));
     EXPECT_EQ(again.heat->beta, 0.899);
     EXPECT_EQ(toToml(again), printed);
+}
+
+TEST(CaseFile, DocsListEveryKeyOfEverySection) {
+    // docs/case-file.md has a "### `[section]`" heading per section and a "| `key` |" table row
+    // per key: the reader and the documentation must name the same keys. [wall_material] has
+    // the keys of [material] and is documented by reference to it.
+    const std::string docs = test::readText(source_dir / "docs" / "case-file.md");
+    for (const std::string_view section : caseFileSections()) {
+        const std::size_t start = docs.find("### `[" + std::string(section) + "]`");
+        ASSERT_NE(start, std::string::npos) << section;
+        if (section == "wall_material") {
+            EXPECT_EQ(caseFileKeys(section), caseFileKeys("material"));
+            continue;
+        }
+        const std::string body = docs.substr(start, docs.find("\n### ", start + 1) - start);
+        for (const std::string& key : caseFileKeys(section)) {
+            EXPECT_NE(body.find("| `" + key + "` |"), std::string::npos)
+                << section << "." << key << " is not documented";
+        }
+        std::size_t rows = 0;
+        for (std::size_t at = body.find("\n| `"); at != std::string::npos;
+             at = body.find("\n| `", at + 1)) {
+            ++rows;
+        }
+        EXPECT_EQ(rows, caseFileKeys(section).size()) << section << " documents other keys";
+    }
+    // SPEC's 10 [heat] keys plus 6 documented extras (every_n_steps, scheme, lambda, beta,
+    // bins, probe_interval).
+    EXPECT_EQ(caseFileKeys("heat").size(), 16u);
+    EXPECT_TRUE(caseFileKeys("no-such-section").empty());
 }
 
 TEST(CaseFile, EnumNamesRoundTrip) {
