@@ -1,5 +1,7 @@
 #include "tdem/io/CaseFile.hpp"
 
+#include "tdem/workflow/Insertion.hpp"
+
 #include "tdem/core/Error.hpp"
 #include "tdem/io/Numbers.hpp"
 
@@ -505,10 +507,9 @@ void checkAcrossSections(const CaseConfig& c, Section& container, Section& parti
                                     formatShortest(c.particles.radius),
                                     formatShortest(c.container.radius)));
         // The insertion region must fit below the container's top (SPEC section 4).
-        const double area = std::numbers::pi * c.container.radius * c.container.radius;
-        const double needed = static_cast<double>(c.particles.count) *
-                              sphereVolume(c.particles.radius) /
-                              (c.particles.insertion_solid_fraction * area);
+        const double needed =
+            insertionHeight(c.particles.count, c.particles.radius, c.container.radius,
+                            c.particles.insertion_solid_fraction);
         particles.check("count", needed <= c.container.height,
                         fmt::format("{} spheres of radius {} m at insertion_solid_fraction {} "
                                     "need a cylinder {} m tall; container.height is {} m. Raise "

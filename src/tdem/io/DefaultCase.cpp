@@ -33,7 +33,7 @@ heat_capacity = 900.0
 [container]
 type = "cylinder"
 radius = 0.015
-height = 0.10
+height = 0.12
 
 [particles]
 count = 500

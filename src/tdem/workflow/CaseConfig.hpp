@@ -70,9 +70,10 @@ struct ParticlesConfig {
     /// Bed to read instead of inserting: CSV or LIGGGHTS/LAMMPS text dump (format from the
     /// content). Stored resolved against the case file's folder.
     std::optional<std::filesystem::path> file;
-    /// Solid fraction of the insertion region [-], (0, 0.5]: spheres are placed without overlap
-    /// in the lowest part of the cylinder of height count * V / (fraction * pi Rc^2), which must
-    /// fit in container.height. Low values give a dilute start (SPEC section 4).
+    /// Solid fraction of the insertion region [-], (0, 0.4]: spheres are placed without overlap
+    /// in the lowest part of the cylinder, of height count V / (fraction pi (Rc - R)^2) + 2R (the
+    /// volume the centres can reach), which must fit in container.height. Low values give a
+    /// dilute start (SPEC section 4); random sequential addition jams near 0.38.
     double insertion_solid_fraction = 0.3;
     /// Magnitude of a random initial velocity (uniform direction) [m/s]; 0 = start at rest.
     double initial_speed = 0.0;
