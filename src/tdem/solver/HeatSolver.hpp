@@ -1,0 +1,70 @@
+#pragma once
+
+#include "tdem/core/Particles.hpp"
+#include "tdem/solver/HeatBalance.hpp"
+#include "tdem/solver/HeatSettings.hpp"
+#include "tdem/thermal/ConductanceGraph.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace tdem {
+
+/// Transient heat conduction on a conductance network: advances Particles::temperature, writes
+/// Particles::heat_flow and keeps the heat books (balance()).
+///
+/// Every method books its heat flows at one temperature vector T* (explicit: T^n; backward Euler:
+/// T^{n+1}; Crank-Nicolson: (T^n + T^{n+1}) / 2, which makes the wall flow the mean of the old and
+/// new ones) and then sets T^{n+1} = T^n + dt q(T*) / C exactly. The implicit methods get T* from
+/// one sparse SPD solve (C / (theta dt) + K) T* = C / (theta dt) T^n + b, theta = 1 or 1/2, with
+/// K the network matrix and b the wall and source terms; the final explicit-looking update
+/// removes the solve's residual from the books, so the energy balance closes to round-off.
+///
+/// The implicit factorisation (Eigen SimplicialLDLT, AMD ordering) is kept while the network's
+/// valueStamp(), dt and the heat capacities are unchanged, and its symbolic analysis while the
+/// structureStamp() is: a static bed factors once, a moving bed re-factors without re-analysing
+/// until its contact set changes.
+///
+/// The network must have been built from the same particles (same count and order).
+class HeatSolver {
+public:
+    explicit HeatSolver(HeatSettings settings = {});
+    ~HeatSolver();
+    HeatSolver(HeatSolver&&) noexcept;
+    HeatSolver& operator=(HeatSolver&&) noexcept;
+
+    /// One step of length dt [s]. The explicit method checks dt against
+    /// explicitStableTimeStep() and refuses (tdem::Error naming both) or warns, per settings.
+    void step(Particles& particles, const ConductanceGraph& graph, double dt);
+
+    /// Advances by `duration` [s] in equal steps no longer than `max_dt`; returns the step count.
+    std::size_t advance(Particles& particles, const ConductanceGraph& graph, double duration,
+                        double max_dt);
+
+    const HeatBalance& balance() const noexcept { return m_balance; }
+    void resetBalance() noexcept;
+    const HeatSettings& settings() const noexcept { return m_settings; }
+    /// Numeric factorisations done so far (implicit methods), to check reuse.
+    std::size_t factorizationCount() const noexcept;
+
+private:
+    struct Implicit;
+
+    void checkSizes(const Particles& particles, const ConductanceGraph& graph) const;
+    void checkStability(const Particles& particles, const ConductanceGraph& graph, double dt);
+    void solveImplicit(const Particles& particles, const ConductanceGraph& graph, double dt,
+                       double theta);
+    void finishStep(Particles& particles, const ConductanceGraph& graph, double dt,
+                    std::span<const double> booked_temperature);
+
+    HeatSettings m_settings;
+    HeatBalance m_balance;
+    std::vector<double> m_link_flux;
+    std::vector<double> m_old_temperature;
+    std::unique_ptr<Implicit> m_implicit;
+    std::uint64_t m_warned_value_stamp = 0;
+};
+
+} // namespace tdem

@@ -1,0 +1,23 @@
+#include "tdem/solver/HeatStability.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+
+namespace tdem {
+
+double explicitStableTimeStep(const ConductanceGraph& graph,
+                              std::span<const double> heat_capacity) {
+    const auto total = graph.totalConductance();
+    const std::int64_t n = static_cast<std::int64_t>(graph.particleCount());
+    double bound = std::numeric_limits<double>::infinity();
+#pragma omp parallel for schedule(static) reduction(min : bound)
+    for (std::int64_t p = 0; p < n; ++p) {
+        if (total[p] > 0.0) {
+            bound = std::min(bound, heat_capacity[p] / total[p]);
+        }
+    }
+    return bound;
+}
+
+} // namespace tdem

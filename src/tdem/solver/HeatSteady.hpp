@@ -1,0 +1,33 @@
+#pragma once
+
+#include "tdem/core/Particles.hpp"
+#include "tdem/thermal/ConductanceGraph.hpp"
+
+#include <cstddef>
+#include <vector>
+
+namespace tdem {
+
+/// What the steady network solve found.
+struct SteadyState {
+    std::vector<double> wall_heat_flow; ///< heat flow into the bed per wall [W]
+    double source_heat_flow = 0.0;      ///< sum of the particle sources [W]
+    /// Particles in clusters that touch no isothermal wall (rattlers, loose groups). They have no
+    /// steady temperature of their own; they are set to their cluster's heat-capacity-weighted
+    /// mean temperature, the long-time limit of the transient, and their sources must sum to 0.
+    std::size_t floating_particles = 0;
+};
+
+/// Solves the conductance network for steady temperatures, K T = b (sum_j k_ij (T_j - T_i) +
+/// sum_w k_iw (T_w - T_i) + S_i = 0 for every particle), with one sparse SPD factorisation of the
+/// clusters connected to an isothermal wall. Writes Particles::temperature and
+/// Particles::heat_flow (each ~0, the residual). Throws tdem::Error if a floating cluster has a
+/// net source (it has no steady state).
+SteadyState solveSteadyState(Particles& particles, const ConductanceGraph& graph);
+
+/// Effective conductivity [W/(m K)] of a slab: kappa_eff = Q L / (A dT) with the heat flow Q [W]
+/// through it, its thickness L [m], cross-section A [m^2] and temperature difference dT [K].
+double effectiveConductivity(double heat_flow, double length, double area,
+                             double temperature_difference);
+
+} // namespace tdem

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <numbers>
+#include <string_view>
+
+namespace tdem {
+
+/// Argento & Bouvard FEM-fitted contact resistance.
+///
+/// Equation (paper Eq. 35): the half-resistance of one sphere at a contact of radius a,
+///
+///     r = beta / (pi kappa a),
+///
+/// fitted to finite-element conduction through a sphere with flattened contacts; two equal
+/// spheres conduct k = pi / (2 beta) kappa a. The paper uses the Hertz radius a = sqrt(R* delta):
+/// use contact_radius = "hertz".
+///
+/// Reference: C. Argento, D. Bouvard, Modeling the effective thermal conductivity of random
+/// packing of spheres through densification, Int. J. Heat Mass Transfer 39 (1996) 1343-1350,
+/// doi:10.1016/0017-9310(95)00210-3.
+///
+/// Parameters:
+///   beta [-]  fitting constant, 0.899 (Argento & Bouvard's value; > 0).
+///
+/// Validity: the densities of their FEM study (contact radius up to a few tenths of R), solid
+/// conduction only.
+struct ArgentoBouvard {
+    static constexpr std::string_view key = "argento-bouvard";
+
+    double beta = 0.899; ///< [-]
+
+    double halfResistance(double conductivity, double contact_radius) const noexcept {
+        return beta / (std::numbers::pi * conductivity * contact_radius);
+    }
+};
+
+} // namespace tdem
