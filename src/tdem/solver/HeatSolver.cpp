@@ -3,6 +3,7 @@
 #include "tdem/core/Error.hpp"
 #include "tdem/solver/HeatStability.hpp"
 #include "tdem/thermal/HeatFlow.hpp"
+#include "tdem/thermal/ParallelThreshold.hpp"
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
@@ -185,7 +186,7 @@ void HeatSolver::finishStep(Particles& particles, const ConductanceGraph& graph,
     double* temperature = particles.temperature.data();
     const double* heat_flow = particles.heat_flow.data();
     const double* capacity = particles.heat_capacity.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= thermal_parallel_min_items)
     for (std::int64_t p = 0; p < n; ++p) {
         temperature[p] = old_temperature[p] + dt * heat_flow[p] / capacity[p];
     }

@@ -1,5 +1,7 @@
 #include "tdem/solver/HeatStability.hpp"
 
+#include "tdem/thermal/ParallelThreshold.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <limits>
@@ -11,7 +13,8 @@ double explicitStableTimeStep(const ConductanceGraph& graph,
     const auto total = graph.totalConductance();
     const std::int64_t n = static_cast<std::int64_t>(graph.particleCount());
     double bound = std::numeric_limits<double>::infinity();
-#pragma omp parallel for schedule(static) reduction(min : bound)
+#pragma omp parallel for schedule(static) reduction(min                                            \
+                                                    : bound) if (n >= thermal_parallel_min_items)
     for (std::int64_t p = 0; p < n; ++p) {
         if (total[p] > 0.0) {
             bound = std::min(bound, heat_capacity[p] / total[p]);

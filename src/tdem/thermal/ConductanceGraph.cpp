@@ -1,6 +1,7 @@
 #include "tdem/thermal/ConductanceGraph.hpp"
 
 #include "tdem/core/Error.hpp"
+#include "tdem/thermal/ParallelThreshold.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -39,7 +40,9 @@ bool pairConductances(const Law& law, double radius_factor, const Particles& par
                       std::vector<double>& conductance) {
     const std::int64_t count = static_cast<std::int64_t>(pairs.size());
     bool changed = false;
-#pragma omp parallel for schedule(static) reduction(|| : changed)
+#pragma omp parallel for schedule(static)                                                          \
+    reduction(||                                                                                   \
+              : changed) if (count >= thermal_parallel_min_items)
     for (std::int64_t c = 0; c < count; ++c) {
         const std::uint32_t i = pairs.i[c];
         const std::uint32_t j = pairs.j[c];
@@ -189,7 +192,7 @@ void ConductanceGraph::buildIncidence() {
 
     m_total_conductance.resize(n);
     const std::int64_t count = static_cast<std::int64_t>(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (count >= thermal_parallel_min_items)
     for (std::int64_t p = 0; p < count; ++p) {
         double sum = 0.0;
         for (std::uint32_t e = m_offsets[p]; e < m_offsets[p + 1]; ++e) {

@@ -1,5 +1,7 @@
 #include "tdem/thermal/HeatFlow.hpp"
 
+#include "tdem/thermal/ParallelThreshold.hpp"
+
 #include <algorithm>
 #include <cstdint>
 
@@ -21,7 +23,7 @@ void computeHeatFlows(const ConductanceGraph& graph, std::span<const double> tem
     const auto signs = graph.incidenceSigns();
     const bool has_sources = !heat_source.empty();
 
-#pragma omp parallel
+#pragma omp parallel if (pair_count + n >= thermal_parallel_min_items)
     {
 #pragma omp for schedule(static) nowait
         for (std::int64_t c = 0; c < pair_count; ++c) {

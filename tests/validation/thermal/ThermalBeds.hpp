@@ -1,0 +1,107 @@
+#pragma once
+// Small beds for the thermal validation tests, and the conductance laws written out a second time
+// from SPEC section 5 so that the tests do not take their reference values from the code under
+// test.
+
+#include "tdem/contact/ContactGeometry.hpp"
+#include "tdem/core/Material.hpp"
+#include "tdem/core/Particles.hpp"
+#include "tdem/geometry/Wall.hpp"
+#include "tdem/neighbor/ContactSearch.hpp"
+#include "tdem/thermal/ConductanceGraph.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace tdem::test {
+
+/// Half-resistance r(kappa, a) [K/W] of each law, from the SPEC table (not from the law headers).
+inline double referenceHalfResistance(const std::string& law, double kappa, double a) {
+    if (law == "kiani-jalali") {
+        return 0.6846 / (2.0 * kappa * a);
+    }
+    if (law == "batchelor-obrien") {
+        return 1.0 / (4.0 * kappa * a);
+    }
+    if (law == "argento-bouvard") {
+        return 0.899 / (std::numbers::pi * kappa * a);
+    }
+    return 0.952 / (std::numbers::pi * kappa * a); // ott
+}
+
+inline const std::vector<std::string>& allLawNames() {
+    static const std::vector<std::string> names{"kiani-jalali", "batchelor-obrien",
+                                                "argento-bouvard", "ott"};
+    return names;
+}
+
+/// A configuration with its contacts and a network built on it.
+struct Bed {
+    Particles particles;
+    std::vector<Material> materials;
+    Walls walls;
+    std::vector<WallThermalCondition> conditions;
+    PairContacts pairs;
+    WallContacts wall_contacts;
+    ConductanceGraph graph;
+
+    void build(const ConductanceSettings& settings = {}) {
+        particles.setDerived(materials);
+        findContacts(particles, walls, pairs, wall_contacts);
+        graph.build(particles, materials, pairs, wall_contacts, conditions, settings);
+    }
+};
+
+inline PlaneWall plane(double z, double normal_z) {
+    return PlaneWall{{0.0, 0.0, z}, {0.0, 0.0, normal_z}, {}};
+}
+
+/// A glass-like material with the given conductivity and specific heat.
+inline Material material(double conductivity, double heat_capacity, double density = 2500.0) {
+    Material m;
+    m.conductivity = conductivity;
+    m.heat_capacity = heat_capacity;
+    m.density = density;
+    return m;
+}
+
+/// A jittered simple cubic bed (nx * ny * nz, spacing slightly below 2R so most neighbours touch)
+/// resting on a bottom plane at z = 0 under a plate just below the top layer's tops, inside a
+/// cylinder that touches the outer columns. Radii, overlaps and temperatures are random (seeded).
+/// Walls: bottom (isothermal 500 K), side (adiabatic), plate (isothermal 300 K).
+inline Bed randomBed(int nx, int ny, int nz, unsigned seed) {
+    Bed bed;
+    bed.materials = {material(205.0, 900.0), material(50.0, 500.0, 7800.0)};
+    const double radius = 0.002;
+    const double spacing = 2.0 * radius * 0.998;
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> jitter(-2e-6, 2e-6);
+    std::uniform_real_distribution<double> radius_scale(0.9990, 1.0010);
+    std::uniform_real_distribution<double> temperature(300.0, 500.0);
+    for (int k = 0; k < nz; ++k) {
+        for (int j = 0; j < ny; ++j) {
+            for (int i = 0; i < nx; ++i) {
+                const double r = radius * radius_scale(rng);
+                const double cx = (i - 0.5 * (nx - 1)) * spacing + jitter(rng);
+                const double cy = (j - 0.5 * (ny - 1)) * spacing + jitter(rng);
+                const double cz = r - 1e-6 + k * spacing + jitter(rng);
+                const auto mat = static_cast<std::uint16_t>((i + j + k) % 3 == 0 ? 1 : 0);
+                bed.particles.add({cx, cy, cz}, r, mat, temperature(rng));
+            }
+        }
+    }
+    // The cylinder reaches just into the corner columns.
+    const double half_x = 0.5 * (nx - 1) * spacing;
+    const double half_y = 0.5 * (ny - 1) * spacing;
+    const double cylinder = std::sqrt(half_x * half_x + half_y * half_y) + radius - 1e-6;
+    // The plate sits as far into the nominal top layer as the bottom does into the first one.
+    bed.walls = cylinderContainer(cylinder, (nz - 1) * spacing + 2.0 * radius - 2e-6);
+    bed.conditions = {WallThermalCondition::fixed(500.0), WallThermalCondition::adiabatic(),
+                      WallThermalCondition::fixed(300.0)};
+    return bed;
+}
+
+} // namespace tdem::test
