@@ -20,7 +20,9 @@ namespace tdem {
 /// new ones) and then sets T^{n+1} = T^n + dt q(T*) / C exactly. The implicit methods get T* from
 /// one sparse SPD solve (C / (theta dt) + K) T* = C / (theta dt) T^n + b, theta = 1 or 1/2, with
 /// K the network matrix and b the wall and source terms; the final explicit-looking update
-/// removes the solve's residual from the books, so the energy balance closes to round-off.
+/// removes the solve's residual from the books, so the energy balance closes to round-off. (The
+/// residual then shows in T^{n+1} as dt * residual / C instead: negligible unless dt is many
+/// orders beyond the slowest time constant.)
 ///
 /// The implicit factorisation (Eigen SimplicialLDLT, AMD ordering) is kept while the network's
 /// valueStamp(), dt and the heat capacities are unchanged, and its symbolic analysis while the
