@@ -6,9 +6,10 @@
 #include "tdem/solver/HeatSolver.hpp"
 #include "tdem/solver/HeatSteady.hpp"
 
-// GCC 12 with -march=native reports a false -Wmaybe-uninitialized inside Eigen's AVX-512 dense
-// kernels (used by the eigen-solver); this file only, the library does not use dense Eigen.
+// GCC 12 with -march=native reports a false (maybe-)uninitialized warning inside Eigen's AVX-512
+// dense kernels (used by the eigen-solver); this file only, the library does not use dense Eigen.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #include <Eigen/Dense>
 #include <cmath>
 #include <gtest/gtest.h>
