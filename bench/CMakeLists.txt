@@ -1,5 +1,5 @@
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(sources)
     add_executable(tdem_bench ${sources})
-    target_link_libraries(tdem_bench PRIVATE tdem::lib benchmark::benchmark tdem_warnings)
+    target_link_libraries(tdem_bench PRIVATE tdem::lib benchmark::benchmark_main tdem_warnings)
 endif()

@@ -181,15 +181,3 @@ BENCHMARK(BM_HeatSteadySolve)
 
 } // namespace
 } // namespace tdem
-
-// bench/CMakeLists.txt links benchmark::benchmark without a main, and other bench files may bring
-// their own BENCHMARK_MAIN(): a weak main yields to any strong one, so tdem_bench links either way.
-__attribute__((weak)) int main(int argc, char** argv) {
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
-        return 1;
-    }
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
-}

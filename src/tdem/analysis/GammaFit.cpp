@@ -136,11 +136,6 @@ double diffusivityFromGamma(double gamma, const Material& solid) noexcept {
     return gamma * solid.conductivity / (solid.density * solid.heat_capacity);
 }
 
-double effectiveConductivity(double heat_flow, double height, double area,
-                             double temperature_difference) noexcept {
-    return heat_flow * height / (area * temperature_difference);
-}
-
 double expectedGamma(double effective_conductivity, double solid_fraction,
                      double particle_conductivity) noexcept {
     return effective_conductivity / (solid_fraction * particle_conductivity);

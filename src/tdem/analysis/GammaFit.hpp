@@ -11,10 +11,7 @@ namespace tdem {
 /// alpha = gamma kappa_P / (rho c_p) with the solid's rho, c_p, kappa_P (the paper's definition).
 double diffusivityFromGamma(double gamma, const Material& solid) noexcept;
 
-/// kappa_eff = Q L / (A dT) of a slab of height L and cross-section A carrying heat flow Q [W]
-/// under a temperature difference dT [K].
-double effectiveConductivity(double heat_flow, double height, double area,
-                             double temperature_difference) noexcept;
+// kappa_eff = Q L / (A dT) is effectiveConductivity() in solver/HeatSteady.hpp.
 
 /// The gamma that the steady network predicts: the bed stores heat only in its solid, so its
 /// diffusivity is kappa_eff / (phi rho c_p) and gamma = kappa_eff / (phi kappa_P).

@@ -34,9 +34,9 @@ constexpr std::array<std::pair<std::string_view, ConductanceModel>, 4> model_nam
     {"argento-bouvard", ConductanceModel::ArgentoBouvard},
     {"ott", ConductanceModel::Ott},
 }};
-constexpr std::array<std::pair<std::string_view, ContactRadiusModel>, 2> contact_radius_names{{
-    {"geometric", ContactRadiusModel::Geometric},
-    {"hertz", ContactRadiusModel::Hertz},
+constexpr std::array<std::pair<std::string_view, ContactRadiusModel>, 2> contact_radius_keys{{
+    {"geometric", ContactRadiusModel::geometric},
+    {"hertz", ContactRadiusModel::hertz},
 }};
 constexpr std::array<std::pair<std::string_view, HeatSolverKind>, 3> solver_names{{
     {"explicit", HeatSolverKind::Explicit},
@@ -434,7 +434,7 @@ void readHeat(Section& s, HeatConfig& c) {
     s.read("every_n_steps", every, 1, 1000000000);
     c.every_n_steps = static_cast<int>(every);
     s.read("model", c.model, model_names);
-    s.read("contact_radius", c.contact_radius, contact_radius_names);
+    s.read("contact_radius", c.contact_radius, contact_radius_keys);
     s.read("solver", c.solver, solver_names);
     s.read("scheme", c.scheme, scheme_names);
     s.read("lambda", c.lambda);
@@ -614,7 +614,7 @@ std::string_view toString(ConductanceModel model) noexcept {
     return nameOf(model_names, model);
 }
 std::string_view toString(ContactRadiusModel model) noexcept {
-    return nameOf(contact_radius_names, model);
+    return nameOf(contact_radius_keys, model);
 }
 std::string_view toString(HeatSolverKind solver) noexcept {
     return nameOf(solver_names, solver);

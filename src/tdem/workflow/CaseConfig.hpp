@@ -10,6 +10,7 @@
 
 #include "tdem/core/Material.hpp"
 #include "tdem/core/Vec3.hpp"
+#include "tdem/thermal/ContactRadius.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -33,11 +34,7 @@ enum class ConductanceModel {
     Ott,             ///< "ott": Eq. 35 with beta = 0.952
 };
 
-/// [heat] contact_radius: how the contact radius a follows from the overlap.
-enum class ContactRadiusModel {
-    Geometric, ///< "geometric": a = sqrt(2 R* delta), the overlap circle (paper's choice)
-    Hertz,     ///< "hertz": a = sqrt(R* delta), the static Hertz contact radius
-};
+// [heat] contact_radius uses thermal's ContactRadiusModel (geometric | hertz).
 
 /// [heat] solver: how temperatures are advanced.
 enum class HeatSolverKind {
@@ -128,7 +125,7 @@ struct HeatConfig {
     bool coupled = false;
     int every_n_steps = 10; ///< coupled: one heat step per this many mechanical steps, >= 1
     ConductanceModel model = ConductanceModel::KianiJalali;
-    ContactRadiusModel contact_radius = ContactRadiusModel::Geometric;
+    ContactRadiusModel contact_radius = ContactRadiusModel::geometric;
     HeatSolverKind solver = HeatSolverKind::Explicit;
     ImplicitScheme scheme = ImplicitScheme::BackwardEuler; ///< implicit solver only
     /// kiani-jalali lambda [-], < 0; absent: -0.6846 (paper). Only with model = "kiani-jalali".

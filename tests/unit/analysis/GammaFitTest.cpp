@@ -1,4 +1,5 @@
 #include "tdem/analysis/GammaFit.hpp"
+#include "tdem/solver/HeatSteady.hpp"
 #include "tdem/core/Error.hpp"
 
 #include <gtest/gtest.h>

@@ -47,7 +47,7 @@ TEST(CaseFile, SectionsPresentWithoutKeysGiveTheirDefaults) {
     EXPECT_EQ(c.compress->relax_time, 0.0);
     EXPECT_FALSE(c.heat->coupled);
     EXPECT_EQ(c.heat->model, ConductanceModel::KianiJalali);
-    EXPECT_EQ(c.heat->contact_radius, ContactRadiusModel::Geometric);
+    EXPECT_EQ(c.heat->contact_radius, ContactRadiusModel::geometric);
     EXPECT_EQ(c.heat->solver, HeatSolverKind::Explicit);
     EXPECT_EQ(c.heat->bottom_temperature, 500.0);
     EXPECT_EQ(c.heat->top_temperature, 400.0);
@@ -103,7 +103,7 @@ vtk = true
     EXPECT_EQ(c.heat->beta, 0.95);
     EXPECT_EQ(c.heat->solver, HeatSolverKind::Implicit);
     EXPECT_EQ(c.heat->scheme, ImplicitScheme::CrankNicolson);
-    EXPECT_EQ(c.heat->contact_radius, ContactRadiusModel::Hertz);
+    EXPECT_EQ(c.heat->contact_radius, ContactRadiusModel::hertz);
     EXPECT_TRUE(c.output.vtk);
     EXPECT_EQ(c.source, "case.toml");
 }
@@ -373,7 +373,7 @@ TEST(CaseFile, EnumNamesRoundTrip) {
     }
     EXPECT_EQ(toString(HeatSolverKind::Steady), "steady");
     EXPECT_EQ(toString(ImplicitScheme::BackwardEuler), "backward-euler");
-    EXPECT_EQ(toString(ContactRadiusModel::Geometric), "geometric");
+    EXPECT_EQ(toString(ContactRadiusModel::geometric), "geometric");
     EXPECT_EQ(toString(ContainerType::None), "none");
 }
 
