@@ -12,6 +12,7 @@
 #include "tdem/neighbor/ContactSearch.hpp"
 #include "tdem/solver/DemSolver.hpp"
 #include "tdem/workflow/Compress.hpp"
+#include "tdem/workflow/HeatStage.hpp"
 #include "tdem/workflow/Insertion.hpp"
 #include "tdem/workflow/Settle.hpp"
 
@@ -22,6 +23,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <cstdlib>
 #include <optional>
 
 namespace tdem {
@@ -148,6 +150,22 @@ private:
 
 std::string pressureLabel(double pascal) { return fmt::format("p{:g}", pascal / 1e5); }
 
+/// PNG plots of everything in `out`, by the project's matplotlib script. Plots are a convenience:
+/// a machine without Debian's python3-matplotlib gets a note, not a failed run.
+void plot(const fs::path& out, bool quiet) {
+    const fs::path script = fs::path(TDEM_SOURCE_DIR) / "tools" / "plot.py";
+    const fs::path python = "/usr/bin/python3";
+    if (!fs::exists(script) || !fs::exists(python)) {
+        fmt::print(stderr, "tdem: no plots ({} or {} missing)\n", script.string(), python.string());
+        return;
+    }
+    const std::string command = fmt::format("'{}' '{}' '{}'{}", python.string(), script.string(),
+                                            out.string(), quiet ? " >/dev/null" : "");
+    if (std::system(command.c_str()) != 0) {
+        fmt::print(stderr, "tdem: the plot script failed (command: {})\n", command);
+    }
+}
+
 } // namespace
 
 void runCase(const CaseConfig& config, const RunOptions& options) {
@@ -223,6 +241,14 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
         study["simulate"] = summary;
     }
 
+    // Beds the heat stage works on: each compressed bed, else the bed as the DEM left it.
+    struct SavedBed {
+        std::string label;
+        Particles particles;
+        double plate_z;
+    };
+    std::vector<SavedBed> saved_beds;
+
     if (config.compress) {
         const auto start = Clock::now();
         const CompressConfig& c = *config.compress;
@@ -250,6 +276,10 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
             bed_output.save(bed.particles, summary);
             output.frame(bed.particles, solver.time());
             beds.push(summary);
+            if (config.heat) {
+                saved_beds.push_back(
+                    {pressureLabel(t.target_pressure), bed.particles, t.plate.plate_z});
+            }
         });
         CsvTable plate({"time", "plate_z", "force", "pressure"});
         for (const PlateSample& s : result.plate_curve) {
@@ -264,9 +294,36 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
         study["compress"] = summary;
     }
 
+    if (config.heat) {
+        const auto start = Clock::now();
+        if (saved_beds.empty()) {
+            double plate_z = plateHeight(bed.walls);
+            if (!config.compress && !config.container.plate_z) {
+                // No plate was placed: it rests on the highest sphere.
+                plate_z = 0.0;
+                for (std::size_t i = 0; i < bed.particles.localCount(); ++i) {
+                    plate_z = std::max(plate_z, bed.particles.position[i].z + bed.particles.radius[i]);
+                }
+            }
+            saved_beds.push_back({"", bed.particles, plate_z});
+        }
+        Json heated = Json::array();
+        for (SavedBed& saved : saved_beds) {
+            Json summary = heatBed(config, std::move(saved.particles), saved.plate_z,
+                                   out / "heat" / saved.label, progress);
+            summary["bed"] = saved.label;
+            heated.push(summary);
+        }
+        Json summary = Json::object();
+        summary["beds"] = heated;
+        summary["wall_time_s"] = secondsSince(start);
+        study["heat"] = summary;
+    }
+
     study["plate_z"] = plateHeight(bed.walls);
     study["wall_time_s"] = secondsSince(run_start);
     writeJsonFile(out / "summary.json", study);
+    plot(out, options.quiet);
 }
 
 std::string describeCase(const CaseConfig& config) {

@@ -1,0 +1,219 @@
+#include "tdem/workflow/HeatStage.hpp"
+
+#include "tdem/analysis/BulkRegion.hpp"
+#include "tdem/analysis/CharacteristicTime.hpp"
+#include "tdem/analysis/GammaFit.hpp"
+#include "tdem/analysis/HeightBinning.hpp"
+#include "tdem/analysis/SlabSolution.hpp"
+#include "tdem/core/Error.hpp"
+#include "tdem/geometry/Wall.hpp"
+#include "tdem/io/Csv.hpp"
+#include "tdem/io/ParticleFile.hpp"
+#include "tdem/neighbor/ContactSearch.hpp"
+#include "tdem/solver/HeatBalance.hpp"
+#include "tdem/solver/HeatSolver.hpp"
+#include "tdem/solver/HeatStability.hpp"
+#include "tdem/solver/HeatSteady.hpp"
+#include "tdem/thermal/ConductanceGraph.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+namespace tdem {
+namespace {
+
+ConductanceLaw conductanceLaw(const HeatConfig& heat) {
+    switch (heat.model) {
+    case ConductanceModel::KianiJalali:
+        return KianiJalali{heat.lambda.value_or(KianiJalali{}.lambda)};
+    case ConductanceModel::BatchelorOBrien:
+        return BatchelorOBrien{};
+    case ConductanceModel::ArgentoBouvard:
+        return ArgentoBouvard{heat.beta.value_or(ArgentoBouvard{}.beta)};
+    case ConductanceModel::Ott:
+        return Ott{heat.beta.value_or(Ott{}.beta)};
+    }
+    return KianiJalali{};
+}
+
+/// Temperatures of the mid-height probe: one bin of a profile bin's width centred on L/2.
+HeightBins probeBin(double length, int bins) {
+    const double half_width = 0.5 * length / std::max(bins, 1);
+    return {0.5 * length - half_width, 0.5 * length + half_width, 1};
+}
+
+} // namespace
+
+HeatSettings heatSettings(const HeatConfig& heat) {
+    HeatSettings settings;
+    settings.conductance.law = conductanceLaw(heat);
+    settings.conductance.contact_radius = heat.contact_radius;
+    settings.method = heat.solver == HeatSolverKind::Explicit ? HeatMethod::explicit_euler
+                      : heat.scheme == ImplicitScheme::CrankNicolson ? HeatMethod::crank_nicolson
+                                                                     : HeatMethod::backward_euler;
+    return settings;
+}
+
+Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
+             const std::filesystem::path& dir, Progress& progress) {
+    const auto start = std::chrono::steady_clock::now();
+    const HeatConfig& heat = *config.heat;
+    std::filesystem::create_directories(dir);
+    const std::vector<Material> materials{config.material,
+                                          config.wall_material.value_or(config.material)};
+    bed.setDerived(materials);
+    std::fill(bed.temperature.begin(), bed.temperature.end(), heat.initial_temperature);
+
+    const Walls walls = cylinderContainer(config.container.radius, plate_z, 1);
+    PairContacts pairs;
+    WallContacts wall_contacts;
+    findContacts(bed, walls, pairs, wall_contacts);
+    std::vector<WallThermalCondition> conditions(walls.size(), WallThermalCondition::adiabatic());
+    conditions[*walls.find("bottom")] = WallThermalCondition::fixed(heat.bottom_temperature);
+    conditions[*walls.find("plate")] = WallThermalCondition::fixed(heat.top_temperature);
+    const HeatSettings settings = heatSettings(heat);
+    ConductanceGraph graph;
+    graph.build(bed, materials, pairs, wall_contacts, conditions, settings.conductance);
+
+    const double length = plate_z;
+    const double area = std::numbers::pi * config.container.radius * config.container.radius;
+    const HeightBins bins{0.0, length, static_cast<std::size_t>(heat.bins)};
+    const BinWeights weights = binVolumes(bed, bins);
+    const BinWeights probe_weights = binVolumes(bed, probeBin(length, heat.bins));
+    const std::vector<double> solid_fraction = binSolidFraction(weights, config.container.radius);
+
+    // The steady network first: kappa_eff and the steady temperatures tau needs.
+    Particles steady_bed = bed;
+    const SteadyState steady = solveSteadyState(steady_bed, graph);
+    const std::size_t bottom = *walls.find("bottom");
+    const std::size_t top = *walls.find("plate");
+    const double delta_t = heat.bottom_temperature - heat.top_temperature;
+    Json summary = Json::object();
+    summary["model"] = conductanceLawName(settings.conductance.law);
+    summary["contact_radius"] = contactRadiusModelName(heat.contact_radius);
+    summary["solver"] = heat.solver == HeatSolverKind::Steady ? std::string("steady")
+                                                               : std::string(heatMethodName(settings.method));
+    summary["particles"] = bed.localCount();
+    summary["contacts"] = pairs.size();
+    summary["bed_height"] = length;
+    summary["steady_heat_flow_bottom"] = steady.wall_heat_flow[bottom];
+    summary["steady_heat_flow_top"] = steady.wall_heat_flow[top];
+    summary["floating_particles"] = steady.floating_particles;
+    if (delta_t != 0.0) {
+        summary["kappa_eff"] = effectiveConductivity(steady.wall_heat_flow[bottom], length, area,
+                                                     delta_t);
+    }
+    const double probe_steady = binTemperature(probe_weights, steady_bed.temperature)[0];
+    const double explicit_bound = explicitStableTimeStep(graph, bed.heat_capacity);
+    summary["explicit_stable_dt"] = explicit_bound;
+
+    if (heat.solver == HeatSolverKind::Steady) {
+        bed.temperature = steady_bed.temperature;
+    } else {
+        HeatSolver solver(settings);
+        CsvTable profile({"time", "z", "temperature", "solid_fraction", "analytic"});
+        CsvTable probe({"time", "temperature", "analytic"});
+        CsvTable books({"time", "stored_heat", "heat_flow_bottom", "heat_flow_top", "wall_heat_in"});
+        std::vector<double> probe_times{0.0};
+        std::vector<double> probe_values{binTemperature(probe_weights, bed.temperature)[0]};
+        std::vector<double> profile_times;
+        std::vector<double> profile_values;
+        const double stored_start = storedHeat(bed);
+        books.addRow({0.0, stored_start, 0.0, 0.0, 0.0});
+
+        // March from event to event: profile times, probe times, the end.
+        std::vector<double> events(heat.profile_times.begin(), heat.profile_times.end());
+        for (double t = heat.probe_interval; t < heat.duration; t += heat.probe_interval) {
+            events.push_back(t);
+        }
+        events.push_back(heat.duration);
+        std::sort(events.begin(), events.end());
+        events.erase(std::unique(events.begin(), events.end()), events.end());
+        double now = 0.0;
+        std::uint64_t steps = 0;
+        progress.start("heat", heat.duration);
+        for (const double event : events) {
+            if (event > now) {
+                steps += solver.advance(bed, graph, event - now, heat.dt);
+                now = event;
+            }
+            const HeatBalance& balance = solver.balance();
+            books.addRow({now, storedHeat(bed), balance.wall_heat_flow[bottom],
+                          balance.wall_heat_flow[top], balance.wallHeatIn()});
+            probe_times.push_back(now);
+            probe_values.push_back(binTemperature(probe_weights, bed.temperature)[0]);
+            if (std::find(heat.profile_times.begin(), heat.profile_times.end(), event) !=
+                heat.profile_times.end()) {
+                const std::vector<double> t_bins = binTemperature(weights, bed.temperature);
+                profile_times.push_back(now);
+                profile_values.insert(profile_values.end(), t_bins.begin(), t_bins.end());
+            }
+            progress.update(now, steps, now / heat.duration);
+        }
+        progress.finish(fmt::format("{} heat steps", steps));
+
+        // gamma from all profiles, then the analytic columns with the fitted diffusivity.
+        const Slab1D slab{length, heat.bottom_temperature, heat.top_temperature,
+                          heat.initial_temperature};
+        std::vector<double> heights(bins.count);
+        for (std::size_t k = 0; k < bins.count; ++k) {
+            heights[k] = bins.centre(k);
+        }
+        double diffusivity = 0.0;
+        if (!profile_times.empty()) {
+            const GammaFit fit =
+                fitGamma(slab, config.material, profile_times, heights, profile_values);
+            diffusivity = fit.diffusivity;
+            summary["gamma"] = fit.gamma;
+            summary["gamma_std_error"] = fit.gamma_std_error;
+            summary["gamma_rms_residual"] = fit.rms_residual;
+            summary["alpha"] = fit.diffusivity;
+        }
+        for (std::size_t p = 0; p < profile_times.size(); ++p) {
+            for (std::size_t k = 0; k < bins.count; ++k) {
+                profile.addRow({profile_times[p], heights[k], profile_values[p * bins.count + k],
+                                solid_fraction[k],
+                                diffusivity > 0.0
+                                    ? slabTemperature(slab, diffusivity, heights[k], profile_times[p])
+                                    : std::nan("")});
+            }
+        }
+        for (std::size_t p = 0; p < probe_times.size(); ++p) {
+            probe.addRow({probe_times[p], probe_values[p],
+                          diffusivity > 0.0
+                              ? slabTemperature(slab, diffusivity, 0.5 * length, probe_times[p])
+                              : std::nan("")});
+        }
+        if (std::abs(probe_steady - heat.initial_temperature) > 1e-9 * std::abs(delta_t)) {
+            const CharacteristicTime tau = characteristicTime(probe_times, probe_values,
+                                                              probe_steady, heat.initial_temperature);
+            summary["tau"] = tau.tau;
+            summary["tau_tail_fraction"] = tau.tail_fraction;
+        } else {
+            summary["tau"] = Json(); // mid-height never moves: tau is 0/0 (SPEC section 6)
+        }
+        profile.write(dir / "profile.csv");
+        probe.write(dir / "probe.csv");
+        books.write(dir / "heat.csv");
+        const HeatBalance& balance = solver.balance();
+        summary["duration"] = heat.duration;
+        summary["dt"] = heat.dt;
+        summary["steps"] = steps;
+        summary["heat_flow_bottom"] = balance.wall_heat_flow[bottom];
+        summary["heat_flow_top"] = balance.wall_heat_flow[top];
+        summary["stored_heat_change"] = storedHeat(bed) - stored_start;
+        summary["wall_heat_in"] = balance.wallHeatIn();
+    }
+    summary["probe_steady_temperature"] = probe_steady;
+    summary["wall_time_s"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    writeParticlesCsv(dir / "state.csv", bed);
+    writeJsonFile(dir / "summary.json", summary);
+    return summary;
+}
+
+} // namespace tdem
