@@ -61,6 +61,9 @@ void DemSolver::step() {
     }
     computeForces();
     kick(0.5 * dt);
+    if (m_after_step) {
+        m_after_step();
+    }
 }
 
 void DemSolver::kick(double half_dt) noexcept {

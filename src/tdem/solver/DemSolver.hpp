@@ -8,6 +8,7 @@
 #include "tdem/neighbor/NeighborList.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace tdem {
@@ -52,6 +53,8 @@ public:
     const DemSettings& settings() const noexcept { return m_settings; }
     const NeighborList& neighbors() const noexcept { return m_neighbors; }
     const Particles& particles() const noexcept { return m_particles; }
+    /// Mutable for the fields the DEM does not integrate (temperature, heat flow).
+    Particles& particles() noexcept { return m_particles; }
     Walls& walls() noexcept { return m_walls; }
     const std::vector<Material>& materials() const noexcept { return m_materials; }
     const ContactTable& contactTable() const noexcept { return m_table; }
@@ -68,6 +71,9 @@ public:
     /// Recomputes forces for the current state (after particles were changed from outside).
     void refresh();
 
+    /// Called at the end of every step (e.g. coupled heat every n steps); empty: nothing.
+    void setAfterStep(std::function<void()> hook) { m_after_step = std::move(hook); }
+
 private:
     void computeForces();
     void kick(double half_dt) noexcept;
@@ -80,6 +86,7 @@ private:
     NeighborList m_neighbors;
     double m_time = 0.0;
     std::uint64_t m_steps = 0;
+    std::function<void()> m_after_step;
     // Per pair entry, recomputed every step: the force on i and n x F_t. Both bodies' torques
     // are -R n x F_t (lever -R_i n on i, +R_j n on j with the force reversed).
     std::vector<Vec3> m_entry_force;

@@ -12,6 +12,7 @@
 #include "tdem/neighbor/ContactSearch.hpp"
 #include "tdem/solver/DemSolver.hpp"
 #include "tdem/workflow/Compress.hpp"
+#include "tdem/workflow/CoupledHeat.hpp"
 #include "tdem/workflow/HeatStage.hpp"
 #include "tdem/workflow/Insertion.hpp"
 #include "tdem/workflow/Settle.hpp"
@@ -138,8 +139,20 @@ public:
             m_vtk->append(particles, time);
         }
     }
-    void save(const Particles& particles, const Json& summary) const {
-        writeParticlesCsv(m_dir / "state.csv", particles);
+    /// state.csv, contacts.csv (contact-angle PDF, Fig. 5) and summary.json of a bed.
+    void save(const DemSolver& solver, const Json& summary) const {
+        writeParticlesCsv(m_dir / "state.csv", solver.particles());
+        PairContacts pairs;
+        WallContacts wall_contacts;
+        solver.contacts(pairs, wall_contacts);
+        if (pairs.size() > 0) {
+            const AngleHistogram pdf = contactAnglePdf(pairs, 18); // 5 degree bins
+            CsvTable table({"phi", "pdf"});
+            for (std::size_t k = 0; k < pdf.centre.size(); ++k) {
+                table.addRow({pdf.centre[k], pdf.pdf[k]});
+            }
+            table.write(m_dir / "contacts.csv");
+        }
         writeJsonFile(m_dir / "summary.json", summary);
     }
 
@@ -187,6 +200,11 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
     study["dt"] = solver.dt();
     study["rayleigh_time"] = rayleighTime(bed.particles, bed.materials);
     study["threads"] = omp_get_max_threads();
+    std::optional<CoupledHeat> coupled;
+    if (config.heat && config.heat->coupled) {
+        coupled.emplace(config, solver);
+        solver.setAfterStep([&coupled] { coupled->afterStep(); });
+    }
 
     if (config.settle) {
         const auto start = Clock::now();
@@ -213,7 +231,7 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
         summary["steps"] = result.steps;
         summary["kinetic_energy_per_particle"] = result.kinetic_energy_per_particle;
         summary["wall_time_s"] = secondsSince(start);
-        output.save(bed.particles, summary);
+        output.save(solver, summary);
         study["settle"] = summary;
     }
 
@@ -237,7 +255,7 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
         summary["kinetic_energy_per_particle"] =
             bed.particles.kineticEnergy() / static_cast<double>(bed.particles.localCount());
         summary["wall_time_s"] = secondsSince(start);
-        output.save(bed.particles, summary);
+        output.save(solver, summary);
         study["simulate"] = summary;
     }
 
@@ -273,10 +291,10 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
             summary["time"] = t.plate.time;
             summary["wall_time_s"] = secondsSince(stage_start);
             stage_start = Clock::now();
-            bed_output.save(bed.particles, summary);
+            bed_output.save(solver, summary);
             output.frame(bed.particles, solver.time());
             beds.push(summary);
-            if (config.heat) {
+            if (config.heat && !config.heat->coupled) {
                 saved_beds.push_back(
                     {pressureLabel(t.target_pressure), bed.particles, t.plate.plate_z});
             }
@@ -294,7 +312,13 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
         study["compress"] = summary;
     }
 
-    if (config.heat) {
+    if (coupled) {
+        fs::create_directories(out / "heat");
+        coupled->books().write(out / "heat" / "heat.csv");
+        Json summary = coupled->summary();
+        writeJsonFile(out / "heat" / "summary.json", summary);
+        study["heat"] = summary;
+    } else if (config.heat) {
         const auto start = Clock::now();
         if (saved_beds.empty()) {
             double plate_z = plateHeight(bed.walls);

@@ -1,0 +1,57 @@
+#include "tdem/workflow/CoupledHeat.hpp"
+
+#include "tdem/core/Error.hpp"
+#include "tdem/solver/HeatBalance.hpp"
+#include "tdem/workflow/HeatStage.hpp"
+
+namespace tdem {
+
+CoupledHeat::CoupledHeat(const CaseConfig& config, DemSolver& solver)
+    : m_solver(solver), m_particles(solver.particles()),
+      m_every(static_cast<std::uint64_t>(config.heat->every_n_steps)),
+      m_heat(heatSettings(*config.heat)) {
+    const Walls& walls = solver.walls();
+    const auto bottom = walls.find("bottom");
+    const auto plate = walls.find("plate");
+    if (!bottom || !plate) {
+        throw Error("coupled heat needs the cylinder container's bottom and plate");
+    }
+    m_bottom = *bottom;
+    m_plate = *plate;
+    m_conditions.assign(walls.size(), WallThermalCondition::adiabatic());
+    m_conditions[m_bottom] = WallThermalCondition::fixed(config.heat->bottom_temperature);
+    m_conditions[m_plate] = WallThermalCondition::fixed(config.heat->top_temperature);
+    m_stored_start = storedHeat(m_particles);
+    m_books.addRow({solver.time(), m_stored_start, 0.0, 0.0, 0.0});
+}
+
+void CoupledHeat::afterStep() {
+    if (m_solver.stepCount() % m_every != 0) {
+        return;
+    }
+    m_solver.contacts(m_pairs, m_wall_contacts);
+    m_graph.build(m_particles, m_solver.materials(), m_pairs, m_wall_contacts, m_conditions,
+                  m_heat.settings().conductance);
+    m_heat.step(m_particles, m_graph, static_cast<double>(m_every) * m_solver.dt());
+    ++m_heat_steps;
+    if (m_heat_steps % 100 == 0) {
+        const HeatBalance& b = m_heat.balance();
+        m_books.addRow({m_solver.time(), storedHeat(m_particles), b.wall_heat_flow[m_bottom],
+                        b.wall_heat_flow[m_plate], b.wallHeatIn()});
+    }
+}
+
+Json CoupledHeat::summary() const {
+    const HeatBalance& b = m_heat.balance();
+    Json s = Json::object();
+    s["coupled"] = true;
+    s["heat_steps"] = m_heat_steps;
+    s["heat_dt"] = static_cast<double>(m_every) * m_solver.dt();
+    s["heat_flow_bottom"] = b.wall_heat_flow.empty() ? 0.0 : b.wall_heat_flow[m_bottom];
+    s["heat_flow_top"] = b.wall_heat_flow.empty() ? 0.0 : b.wall_heat_flow[m_plate];
+    s["stored_heat_change"] = storedHeat(m_particles) - m_stored_start;
+    s["wall_heat_in"] = b.wallHeatIn();
+    return s;
+}
+
+} // namespace tdem

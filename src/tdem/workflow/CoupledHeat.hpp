@@ -1,0 +1,47 @@
+#pragma once
+
+#include "tdem/contact/ContactGeometry.hpp"
+#include "tdem/io/Csv.hpp"
+#include "tdem/io/Json.hpp"
+#include "tdem/solver/DemSolver.hpp"
+#include "tdem/solver/HeatSolver.hpp"
+#include "tdem/thermal/ConductanceGraph.hpp"
+#include "tdem/workflow/CaseConfig.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace tdem {
+
+/// Heat conduction advanced while the bed moves ([heat] coupled = true): every `every_n_steps`
+/// mechanical steps the conductance network is rebuilt from the current contacts (they come and
+/// go) and temperatures advance by every_n_steps * dt. Bottom wall and plate are isothermal, the
+/// side adiabatic, as in the static heat stage. Attach with DemSolver::setAfterStep.
+class CoupledHeat {
+public:
+    CoupledHeat(const CaseConfig& config, DemSolver& solver);
+
+    void afterStep();
+
+    /// Heat books since the start: rows of time, stored heat, wall flows, heat in.
+    const CsvTable& books() const noexcept { return m_books; }
+    Json summary() const;
+    const HeatBalance& balance() const noexcept { return m_heat.balance(); }
+
+private:
+    DemSolver& m_solver;
+    Particles& m_particles;
+    std::uint64_t m_every;
+    std::vector<WallThermalCondition> m_conditions;
+    HeatSolver m_heat;
+    ConductanceGraph m_graph;
+    PairContacts m_pairs;
+    WallContacts m_wall_contacts;
+    std::size_t m_bottom;
+    std::size_t m_plate;
+    double m_stored_start;
+    std::uint64_t m_heat_steps = 0;
+    CsvTable m_books{{"time", "stored_heat", "heat_flow_bottom", "heat_flow_top", "wall_heat_in"}};
+};
+
+} // namespace tdem
