@@ -2,6 +2,7 @@
 #include "tdem/core/Error.hpp"
 #include "tdem/io/CaseFile.hpp"
 #include "tdem/workflow/Pipeline.hpp"
+#include "tdem/workflow/Reproduce.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
@@ -35,6 +36,13 @@ int main(int argc, char** argv) {
     CLI::App* check = app.add_subcommand("check", "validate a case file and print derived numbers");
     check->add_option("CASE", case_file, "case file (TOML)")->required()->check(CLI::ExistingFile);
 
+    std::string scale = "small";
+    CLI::App* reproduce = app.add_subcommand(
+        "reproduce", "the paper's whole study: pack, compress, heat both cases, fit, plot, report");
+    reproduce->add_option("--scale", scale, "small (minutes) or paper (7500 spheres, E = 5e10)")
+        ->check(CLI::IsMember({"small", "paper"}));
+    add_run_options(reproduce);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -42,9 +50,17 @@ int main(int argc, char** argv) {
     }
     try {
         if (*check) {
-            const tdem::CaseConfig config = tdem::loadCaseFile(case_file);
+            if (*reproduce) {
+            tdem::reproduceStudy(scale, options);
+            return 0;
+        }
+        const tdem::CaseConfig config = tdem::loadCaseFile(case_file);
             fmt::print("{}", tdem::describeCase(config));
             fmt::print("{}: valid\n", case_file);
+            return 0;
+        }
+        if (*reproduce) {
+            tdem::reproduceStudy(scale, options);
             return 0;
         }
         const tdem::CaseConfig config =

@@ -163,9 +163,12 @@ private:
 
 std::string pressureLabel(double pascal) { return fmt::format("p{:g}", pascal / 1e5); }
 
+
+} // namespace
+
 /// PNG plots of everything in `out`, by the project's matplotlib script. Plots are a convenience:
 /// a machine without Debian's python3-matplotlib gets a note, not a failed run.
-void plot(const fs::path& out, bool quiet) {
+void plotOutputs(const fs::path& out, bool quiet) {
     const fs::path script = fs::path(TDEM_SOURCE_DIR) / "tools" / "plot.py";
     const fs::path python = "/usr/bin/python3";
     if (!fs::exists(script) || !fs::exists(python)) {
@@ -178,8 +181,6 @@ void plot(const fs::path& out, bool quiet) {
         fmt::print(stderr, "tdem: the plot script failed (command: {})\n", command);
     }
 }
-
-} // namespace
 
 void runCase(const CaseConfig& config, const RunOptions& options) {
     const fs::path out = options.output_dir.empty() ? config.output.dir : options.output_dir;
@@ -347,7 +348,7 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
     study["plate_z"] = plateHeight(bed.walls);
     study["wall_time_s"] = secondsSince(run_start);
     writeJsonFile(out / "summary.json", study);
-    plot(out, options.quiet);
+    plotOutputs(out, options.quiet);
 }
 
 std::string describeCase(const CaseConfig& config) {

@@ -17,6 +17,10 @@ struct RunOptions {
 /// DIR/<stage>/... and DIR/summary.json as SPEC section 7 lays out. Throws tdem::Error.
 void runCase(const CaseConfig& config, const RunOptions& options);
 
+/// PNG plots of every output under `out` (tools/plot.py with Debian's /usr/bin/python3); a
+/// missing interpreter or script gives a note on stderr, not an error.
+void plotOutputs(const std::filesystem::path& out, bool quiet);
+
 /// Derived numbers of a case for `tdem check`: one "name: value" per line.
 std::string describeCase(const CaseConfig& config);
 

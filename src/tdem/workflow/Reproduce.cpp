@@ -1,0 +1,250 @@
+#include "tdem/workflow/Reproduce.hpp"
+
+#include "tdem/analysis/PowerLawFit.hpp"
+#include "tdem/core/Error.hpp"
+#include "tdem/io/AtomicFile.hpp"
+#include "tdem/io/CaseFile.hpp"
+#include "tdem/io/Csv.hpp"
+#include "tdem/io/Json.hpp"
+#include "tdem/io/ParticleFile.hpp"
+#include "tdem/thermal/laws/BatchelorOBrien.hpp"
+#include "tdem/thermal/laws/KianiJalali.hpp"
+#include "tdem/workflow/HeatStage.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+namespace tdem {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kPaperModulus = 5.0e10;
+
+struct BedResult {
+    double pressure = 0.0;       ///< plate pressure at the save [Pa]
+    double paper_bar = 0.0;      ///< the paper's pressure with the same p/E* [bar]
+    double plate_z = 0.0;
+    double height_decrease = 0.0;
+    double solid_fraction = 0.0;
+    double coordination = 0.0;
+    std::string label;
+    double gamma[2] = {NAN, NAN};
+    double tau[2] = {NAN, NAN};
+    double kappa_eff = NAN;
+    double gamma_rms[2] = {NAN, NAN};
+    double pdf_peak = NAN;
+};
+
+/// A small reader for the numbers the study needs from summary.json files it wrote itself.
+double jsonValue(const std::string& text, const std::string& key) {
+    const std::string quoted = "\"" + key + "\": ";
+    const auto at = text.find(quoted);
+    if (at == std::string::npos) {
+        return NAN;
+    }
+    const std::string rest = text.substr(at + quoted.size(), 40);
+    if (rest.rfind("null", 0) == 0) {
+        return NAN;
+    }
+    return std::stod(rest);
+}
+
+std::string readText(const fs::path& file) {
+    std::ifstream in(file);
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    return buffer.str();
+}
+
+double pdfPeak(const fs::path& contacts) {
+    const CsvTable table = readCsvTable(contacts);
+    double best = -1.0;
+    double angle = NAN;
+    for (std::size_t r = 0; r < table.rows(); ++r) {
+        if (table.at(r, 1) > best) {
+            best = table.at(r, 1);
+            angle = table.at(r, 0);
+        }
+    }
+    return angle;
+}
+
+std::string number(double value, const char* format = "{:.4g}") {
+    return std::isfinite(value) ? fmt::format(fmt::runtime(format), value) : std::string("n/a");
+}
+
+} // namespace
+
+void reproduceStudy(const std::string& scale, const RunOptions& options) {
+    CaseConfig config;
+    if (scale == "small") {
+        config = defaultCase();
+    } else if (scale == "paper") {
+        config = loadCaseFile(fs::path(TDEM_SOURCE_DIR) / "cases" / "paper.toml");
+    } else {
+        throw Error("reproduce: --scale must be 'small' or 'paper', not '" + scale + "'");
+    }
+    if (!config.compress || !config.heat) {
+        throw Error("reproduce: the " + scale + " case needs [compress] and [heat] sections");
+    }
+    RunOptions run = options;
+    if (run.output_dir.empty()) {
+        run.output_dir = fs::path("tdem-out") / ("reproduce-" + scale);
+    }
+    const auto start = std::chrono::steady_clock::now();
+    // Case A (Figs. 6, 7, 9, 10: bottom 500 K, plate 400 K, bed 300 K) runs with the stages.
+    config.heat->bottom_temperature = 500.0;
+    config.heat->top_temperature = 400.0;
+    config.heat->initial_temperature = 300.0;
+    runCase(config, run);
+
+    // Case B (Fig. 8: 500 / 300 / 400 K) on the same saved beds.
+    CaseConfig case_b = config;
+    case_b.heat->top_temperature = 300.0;
+    case_b.heat->initial_temperature = 400.0;
+    Progress progress(options.quiet);
+    const double scale_to_paper = kPaperModulus / config.material.youngs_modulus;
+    std::vector<BedResult> beds;
+    for (const double target : config.compress->target_pressures) {
+        BedResult bed;
+        bed.label = fmt::format("p{:g}", target / 1e5);
+        const fs::path saved = run.output_dir / "compress" / bed.label;
+        const std::string summary = readText(saved / "summary.json");
+        bed.pressure = jsonValue(summary, "pressure");
+        bed.paper_bar = bed.pressure * scale_to_paper / 1e5;
+        bed.plate_z = jsonValue(summary, "plate_z");
+        bed.height_decrease = jsonValue(summary, "height_decrease");
+        bed.solid_fraction = jsonValue(summary, "solid_fraction");
+        bed.coordination = jsonValue(summary, "coordination");
+        if (fs::exists(saved / "contacts.csv")) {
+            bed.pdf_peak = pdfPeak(saved / "contacts.csv");
+        }
+        heatBed(case_b, readParticleFile(saved / "state.csv").particles, bed.plate_z,
+                run.output_dir / "heat-case-b" / bed.label, progress);
+        const fs::path heat_dirs[2] = {run.output_dir / "heat" / bed.label,
+                                       run.output_dir / "heat-case-b" / bed.label};
+        for (int c = 0; c < 2; ++c) {
+            const std::string heat = readText(heat_dirs[c] / "summary.json");
+            bed.gamma[c] = jsonValue(heat, "gamma");
+            bed.tau[c] = jsonValue(heat, "tau");
+            bed.gamma_rms[c] = jsonValue(heat, "gamma_rms_residual");
+            if (c == 0) {
+                bed.kappa_eff = jsonValue(heat, "kappa_eff");
+            }
+        }
+        beds.push_back(bed);
+    }
+
+    CsvTable study({"pressure_bar", "paper_pressure_bar", "gamma", "tau", "gamma_case_b",
+                    "kappa_eff", "solid_fraction", "coordination", "height_decrease"});
+    std::vector<double> p_bar;
+    std::vector<double> gammas;
+    std::vector<double> p_tau;
+    std::vector<double> taus;
+    for (const BedResult& b : beds) {
+        study.addRow({b.pressure / 1e5, b.paper_bar, b.gamma[0], b.tau[0], b.gamma[1], b.kappa_eff,
+                      b.solid_fraction, b.coordination, b.height_decrease});
+        if (std::isfinite(b.gamma[0])) {
+            p_bar.push_back(b.paper_bar);
+            gammas.push_back(b.gamma[0]);
+        }
+        if (std::isfinite(b.tau[0])) {
+            p_tau.push_back(b.paper_bar);
+            taus.push_back(b.tau[0]);
+        }
+    }
+    study.write(run.output_dir / "study.csv");
+    std::optional<PowerLawFit> gamma_fit;
+    std::optional<PowerLawFit> tau_fit;
+    if (p_bar.size() >= 3) {
+        gamma_fit = fitPowerLaw(p_bar, gammas);
+    }
+    if (p_tau.size() >= 3) {
+        tau_fit = fitPowerLaw(p_tau, taus);
+    }
+
+    // The conductance ratio of the two laws at equal load (Fig. 2): independent of the load.
+    const double a_hertz = 1e-4;
+    const double k_kj = 1.0 / (2.0 * KianiJalali{}.halfResistance(1.0, std::sqrt(2.0) * a_hertz));
+    const double k_bob = 1.0 / (2.0 * BatchelorOBrien{}.halfResistance(1.0, a_hertz));
+
+    const BedResult& low = beds.front();
+    const BedResult& high = beds.back();
+    auto nearest = [&](double paper_bar) {
+        return *std::min_element(beds.begin(), beds.end(), [&](const auto& x, const auto& y) {
+            return std::abs(std::log(x.paper_bar / paper_bar)) <
+                   std::abs(std::log(y.paper_bar / paper_bar));
+        });
+    };
+    const BedResult& at16 = nearest(16.0);
+    const double wall_time =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    std::string md;
+    md += fmt::format("# tdem reproduce --scale {}\n\n", scale);
+    md += fmt::format("Case: `{}` ({} spheres, E = {:.3g} Pa). Wall-clock time: {:.0f} s.\n\n",
+                      config.source.string(), config.particles.count,
+                      config.material.youngs_modulus, wall_time);
+    if (scale_to_paper != 1.0) {
+        md += fmt::format("The bed is softer than the paper's by {:.3g}x and its target pressures "
+                          "are scaled by the same factor, so p/E* (hence overlaps and contact "
+                          "radii relative to R) matches the paper at the 'paper bar' column.\n\n",
+                          scale_to_paper);
+    }
+    md += "| claim (paper) | paper | tdem | comment |\n|---|---|---|---|\n";
+    md += fmt::format("| k(kiani-jalali) / k(batchelor-obrien), any load (Fig. 2) | 2.066 / 2 = "
+                      "1.033 | {:.4f} | from the two laws' half-resistances with a_g = sqrt(2) a_H |\n",
+                      k_kj / k_bob);
+    md += fmt::format("| height decrease at 4770 N (16 bar) | 2.9 mm | {} mm at {} paper bar | "
+                      "bed height {} mm vs the paper's ~140 mm: compare strains |\n",
+                      number(at16.height_decrease * 1e3, "{:.3g}"), number(at16.paper_bar, "{:.3g}"),
+                      number(at16.plate_z * 1e3, "{:.3g}"));
+    md += fmt::format("| height decrease at 1.184e5 N (405 bar) | 12.1 mm | {} mm at {} paper "
+                      "bar | strain {} (paper 12.1/140 = 0.086) |\n",
+                      number(high.height_decrease * 1e3, "{:.3g}"),
+                      number(high.paper_bar, "{:.3g}"),
+                      number(high.height_decrease / (high.plate_z + high.height_decrease), "{:.3g}"));
+    md += fmt::format("| contact-angle PDF peak at 405 bar (Fig. 5) | near pi/3 = 1.047 | {} rad "
+                      "| 5 degree bins |\n",
+                      number(high.pdf_peak, "{:.3g}"));
+    md += fmt::format("| gamma falls with pressure (Fig. 7) | 0.01039 p^-0.2919 + 5.353e-4 | {} "
+                      "| gamma from {} (lowest p) to {} (highest p) |\n",
+                      gamma_fit ? fmt::format("{:.4g} p^{:.4g} + {:.4g}", gamma_fit->a,
+                                              gamma_fit->b, gamma_fit->c)
+                                : std::string("too few points"),
+                      number(low.gamma[0]), number(high.gamma[0]));
+    md += fmt::format("| tau grows with pressure (Fig. 10) | 1.945 p^0.1084 - 1.332 | {} | tau "
+                      "from {} s to {} s |\n",
+                      tau_fit ? fmt::format("{:.4g} p^{:.4g} + {:.4g}", tau_fit->a, tau_fit->b,
+                                            tau_fit->c)
+                              : std::string("too few points"),
+                      number(low.tau[0]), number(high.tau[0]));
+    md += fmt::format("| TDEM profiles follow the analytical 1D solution (Figs. 6, 8) | close | "
+                      "rms {} K (case A), {} K (case B) at the highest load | residual of the "
+                      "gamma fit over all bins and profile times |\n\n",
+                      number(high.gamma_rms[0], "{:.3g}"), number(high.gamma_rms[1], "{:.3g}"));
+    md += "## Per bed\n\n| bed | p [bar] | paper bar | phi | Z | height decrease [mm] | "
+          "kappa_eff [W/m/K] | gamma A | gamma B | tau A [s] |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const BedResult& b : beds) {
+        md += fmt::format("| {} | {:.4g} | {:.4g} | {} | {} | {} | {} | {} | {} | {} |\n", b.label,
+                          b.pressure / 1e5, b.paper_bar, number(b.solid_fraction, "{:.4f}"),
+                          number(b.coordination, "{:.3f}"), number(b.height_decrease * 1e3, "{:.3f}"),
+                          number(b.kappa_eff), number(b.gamma[0]), number(b.gamma[1]),
+                          number(b.tau[0]));
+    }
+    md += "\nThe model's physical time scale is set by C / k (SPEC section 5): with Table 1's "
+          "values a bed relaxes over tens of seconds to minutes, not the seconds of the paper's "
+          "figures; this report gives what the model produces. Where a value differs from the "
+          "paper, the table says so rather than tuning anything.\n";
+    writeFileAtomic(run.output_dir / "report.md", md);
+    plotOutputs(run.output_dir, options.quiet);
+}
+
+} // namespace tdem
