@@ -43,7 +43,13 @@ bool NeighborList::needsRebuild(const Particles& particles, const Walls& walls_i
     for (std::size_t i = 0; i < n; ++i) {
         max_move2 = std::max(max_move2, norm2(particles.position[i] - m_reference_positions[i]));
     }
-    const double max_move = std::sqrt(max_move2);
+    return needsRebuild(std::sqrt(max_move2), walls_in);
+}
+
+bool NeighborList::needsRebuild(double max_move, const Walls& walls_in) const noexcept {
+    if (m_reference_wall_points.size() != walls_in.size()) {
+        return true;
+    }
     if (2.0 * max_move > m_skin) {
         return true;
     }

@@ -39,6 +39,11 @@ public:
 
     void build(const Particles& particles, const Walls& walls_in, double skin);
     bool needsRebuild(const Particles& particles, const Walls& walls_in) const noexcept;
+    /// The same test given the largest particle displacement since the last build, for callers
+    /// that measure it in a pass they make anyway.
+    bool needsRebuild(double max_displacement, const Walls& walls_in) const noexcept;
+    /// Particle positions at the last build.
+    const std::vector<Vec3>& referencePositions() const noexcept { return m_reference_positions; }
 
     std::size_t pairEntries() const noexcept { return neighbor.size(); }
     std::size_t builds() const noexcept { return m_builds; }

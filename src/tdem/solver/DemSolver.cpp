@@ -31,6 +31,7 @@ DemSolver::DemSolver(Particles& particles, Walls& walls, std::vector<Material> m
         }
     }
     m_particles.setDerived(m_materials);
+    m_parallel = m_particles.size() >= m_settings.parallel_threshold;
     if (m_settings.skin <= 0.0) {
         const auto smallest = std::min_element(particles.radius.begin(), particles.radius.end());
         m_settings.skin = smallest == particles.radius.end() ? 1e-3 : 0.2 * *smallest;
@@ -45,22 +46,37 @@ void DemSolver::refresh() {
 
 void DemSolver::step() {
     const double dt = m_settings.dt;
-    kick(0.5 * dt);
+    const double half_dt = 0.5 * dt;
     const std::size_t n = m_particles.localCount();
     auto& x = m_particles.position;
-    const auto& v = m_particles.velocity;
-#pragma omp parallel for schedule(static)
+    auto& v = m_particles.velocity;
+    auto& w = m_particles.angular_velocity;
+    const auto& f = m_particles.force;
+    const auto& t = m_particles.torque;
+    const auto& inv_m = m_particles.inv_mass;
+    const auto& inv_i = m_particles.inv_inertia;
+    const Vec3 g = m_settings.gravity;
+    const std::vector<Vec3>& reference = m_neighbors.referencePositions();
+    const bool known = reference.size() == n;
+    // Half kick, drift and the displacement since the last list build, in one pass.
+    double max_move2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : max_move2) if (m_parallel)
     for (std::size_t i = 0; i < n; ++i) {
+        v[i] += (f[i] * inv_m[i] + g) * half_dt;
+        w[i] += t[i] * (inv_i[i] * half_dt);
         x[i] += v[i] * dt;
+        if (known) {
+            max_move2 = std::max(max_move2, norm2(x[i] - reference[i]));
+        }
     }
     m_walls.move(dt);
     m_time += dt;
     ++m_steps;
-    if (m_neighbors.needsRebuild(m_particles, m_walls)) {
+    if (!known || m_neighbors.needsRebuild(std::sqrt(max_move2), m_walls)) {
         m_neighbors.build(m_particles, m_walls, m_settings.skin);
     }
     computeForces();
-    kick(0.5 * dt);
+    kick(half_dt);
     if (m_after_step) {
         m_after_step();
     }
@@ -75,7 +91,7 @@ void DemSolver::kick(double half_dt) noexcept {
     const auto& inv_m = m_particles.inv_mass;
     const auto& inv_i = m_particles.inv_inertia;
     const Vec3 g = m_settings.gravity;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m_parallel)
     for (std::size_t i = 0; i < n; ++i) {
         v[i] += (f[i] * inv_m[i] + g) * half_dt;
         w[i] += t[i] * (inv_i[i] * half_dt);
@@ -90,7 +106,7 @@ void DemSolver::computeForces() {
     m_entry_force.resize(list.pairEntries());
     m_entry_torque_axis.resize(list.pairEntries());
 
-#pragma omp parallel for schedule(dynamic, 128)
+#pragma omp parallel for schedule(dynamic, 128) if (m_parallel)
     for (std::size_t i = 0; i < n; ++i) {
         const Vec3 xi = p.position[i];
         const double ri = p.radius[i];
@@ -121,7 +137,7 @@ void DemSolver::computeForces() {
     }
 
     // Gather in a fixed order per particle: own row, then incoming entries, both ascending.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m_parallel)
     for (std::size_t i = 0; i < n; ++i) {
         Vec3 force;
         Vec3 axis;
@@ -144,7 +160,7 @@ void DemSolver::computeForces() {
         const std::size_t count = entries.particle.size();
         m_wall_entry_force.resize(count);
         // A particle appears at most once per wall, so the update of p.force is race-free.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m_parallel && count >= m_settings.parallel_threshold)
         for (std::size_t k = 0; k < count; ++k) {
             const std::uint32_t i = entries.particle[k];
             const WallContactGeometry g = wall.contact(p.position[i], p.radius[i]);

@@ -19,6 +19,9 @@ struct DemSettings {
     /// Verlet skin [m]; 0 picks 0.1 of the smallest diameter (rebuilds every ~skin/(2 v dt)
     /// steps, rare in a dense bed, while the list stays short).
     double skin = 0.0;
+    /// Loops over fewer particles than this run on one thread: a few hundred spheres are faster
+    /// serial than through OpenMP's fork and join (several per step). Results do not depend on it.
+    std::size_t parallel_threshold = 2000;
 };
 
 /// The Rayleigh time of the smallest, fastest particle: min over particles of t_R(R, material).
@@ -87,6 +90,7 @@ private:
     double m_time = 0.0;
     std::uint64_t m_steps = 0;
     std::function<void()> m_after_step;
+    bool m_parallel = false;
     // Per pair entry, recomputed every step: the force on i and n x F_t. Both bodies' torques
     // are -R n x F_t (lever -R_i n on i, +R_j n on j with the force reversed).
     std::vector<Vec3> m_entry_force;
