@@ -53,9 +53,10 @@ CompressResult compress(DemSolver& solver, const CompressSettings& settings, Pro
         if ((solver.stepCount() % settings.record_interval) == 0) {
             result.plate_curve.push_back(now);
             const double target = settings.target_pressures[next];
+            // Plate travel grows like p^(2/3) in a Hertzian bed: a fairer progress measure.
+            const double part = std::pow(std::clamp(now.pressure / target, 0.0, 1.0), 2.0 / 3.0);
             progress.update(now.time, solver.stepCount(),
-                            (static_cast<double>(next) + std::clamp(now.pressure / target, 0.0, 1.0)) /
-                                static_cast<double>(n_targets));
+                            (static_cast<double>(next) + part) / static_cast<double>(n_targets));
         }
         if (now.pressure >= settings.target_pressures[next]) {
             if (settings.relax_time > 0.0) {

@@ -76,6 +76,18 @@ double pdfPeak(const fs::path& contacts) {
     return angle;
 }
 
+/// Whether a quantity moved with pressure the way the paper reports (`paper_sign` +1: grows).
+std::string trend(double at_low, double at_high, double paper_sign) {
+    if (!std::isfinite(at_low) || !std::isfinite(at_high)) {
+        return "not measurable here";
+    }
+    const bool same = (at_high - at_low) * paper_sign > 0.0;
+    return same ? "the paper's trend"
+                : "the opposite of the paper's trend: in this model every contact conducts "
+                  "k ~ kappa a with a growing with load, so a more compressed bed conducts better "
+                  "and relaxes faster (SPEC section 6 leaves this open)";
+}
+
 std::string number(double value, const char* format = "{:.4g}") {
     return std::isfinite(value) ? fmt::format(fmt::runtime(format), value) : std::string("n/a");
 }
@@ -215,17 +227,18 @@ void reproduceStudy(const std::string& scale, const RunOptions& options) {
                       "| 5 degree bins |\n",
                       number(high.pdf_peak, "{:.3g}"));
     md += fmt::format("| gamma falls with pressure (Fig. 7) | 0.01039 p^-0.2919 + 5.353e-4 | {} "
-                      "| gamma from {} (lowest p) to {} (highest p) |\n",
+                      "| gamma from {} (lowest p) to {} (highest p): {} |\n",
                       gamma_fit ? fmt::format("{:.4g} p^{:.4g} + {:.4g}", gamma_fit->a,
                                               gamma_fit->b, gamma_fit->c)
                                 : std::string("too few points"),
-                      number(low.gamma[0]), number(high.gamma[0]));
+                      number(low.gamma[0]), number(high.gamma[0]),
+                      trend(low.gamma[0], high.gamma[0], -1.0));
     md += fmt::format("| tau grows with pressure (Fig. 10) | 1.945 p^0.1084 - 1.332 | {} | tau "
-                      "from {} s to {} s |\n",
+                      "from {} s to {} s: {} |\n",
                       tau_fit ? fmt::format("{:.4g} p^{:.4g} + {:.4g}", tau_fit->a, tau_fit->b,
                                             tau_fit->c)
                               : std::string("too few points"),
-                      number(low.tau[0]), number(high.tau[0]));
+                      number(low.tau[0]), number(high.tau[0]), trend(low.tau[0], high.tau[0], 1.0));
     md += fmt::format("| TDEM profiles follow the analytical 1D solution (Figs. 6, 8) | close | "
                       "rms {} K (case A), {} K (case B) at the highest load | residual of the "
                       "gamma fit over all bins and profile times |\n\n",
