@@ -27,7 +27,12 @@ void CellGrid::build(std::span<const Vec3> points, double cell_size) {
     }
     // At most ~4 cells per point (and at least one cell): the grid stays O(N) whatever the spread.
     const double max_cells = 4.0 * static_cast<double>(std::max<std::size_t>(points.size(), 8));
-    double size = cell_size;
+    // Pad the cell by the rounding error of (x - lo) / size: without it two points a hair closer
+    // than cell_size can land two cells apart when each sits just below a cell face.
+    const double eps = std::numeric_limits<double>::epsilon();
+    const double magnitude = std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z),
+                                       std::abs(hi.x), std::abs(hi.y), std::abs(hi.z)});
+    double size = cell_size * (1.0 + 4.0 * eps) + 8.0 * eps * magnitude;
     const Vec3 extent = hi - lo;
     for (;;) {
         const double cells = std::floor(extent.x / size + 1.0) * std::floor(extent.y / size + 1.0) *
