@@ -7,6 +7,7 @@
 #include "tdem/neighbor/CellGrid.hpp"
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace tdem {
@@ -43,6 +44,26 @@ public:
     std::size_t pairEntries() const noexcept { return neighbor.size(); }
     std::size_t builds() const noexcept { return m_builds; }
     double skin() const noexcept { return m_skin; }
+
+    /// What build() last used and needsRebuild() compares against. With the public arrays this is
+    /// the list's whole state (the grid and the old arrays are scratch), so a checkpoint that
+    /// saves both continues exactly.
+    struct Reference {
+        double skin = 0.0;
+        std::size_t builds = 0;
+        std::vector<Vec3> positions;
+        std::vector<Vec3> wall_points;
+    };
+    Reference reference() const {
+        return {m_skin, m_builds, m_reference_positions, m_reference_wall_points};
+    }
+    /// Puts back a saved reference (after the public arrays were put back); does not rebuild.
+    void restoreReference(Reference saved) {
+        m_skin = saved.skin;
+        m_builds = saved.builds;
+        m_reference_positions = std::move(saved.positions);
+        m_reference_wall_points = std::move(saved.wall_points);
+    }
 
 private:
     void buildPairs(const Particles& particles);

@@ -8,6 +8,7 @@
 #include "tdem/neighbor/NeighborList.hpp"
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace tdem {
@@ -52,7 +53,9 @@ public:
     const DemSettings& settings() const noexcept { return m_settings; }
     const NeighborList& neighbors() const noexcept { return m_neighbors; }
     const Particles& particles() const noexcept { return m_particles; }
+    Particles& particles() noexcept { return m_particles; }
     Walls& walls() noexcept { return m_walls; }
+    const Walls& walls() const noexcept { return m_walls; }
     const std::vector<Material>& materials() const noexcept { return m_materials; }
     const ContactTable& contactTable() const noexcept { return m_table; }
 
@@ -67,6 +70,15 @@ public:
 
     /// Recomputes forces for the current state (after particles were changed from outside).
     void refresh();
+
+    /// Puts back a saved clock and neighbour list (checkpoints) without recomputing anything: the
+    /// particles' forces and torques, restored with them, are those the next step() kicks with,
+    /// so the run continues bit for bit.
+    void restoreState(double time, std::uint64_t steps, NeighborList neighbors) {
+        m_time = time;
+        m_steps = steps;
+        m_neighbors = std::move(neighbors);
+    }
 
 private:
     void computeForces();
