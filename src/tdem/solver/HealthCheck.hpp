@@ -13,26 +13,28 @@ class DemSolver;
 
 /// Thresholds of checkHealth(). The defaults flag only states no sane run reaches.
 struct HealthLimits {
-    /// Largest overlap over the smaller radius of a contact (walls: the sphere's radius). Settled
-    /// and compressed glass beds stay near 1e-3 (a 1 MPa bed load gives d/R ~ 2e-3), and Hertz's
-    /// small-strain theory stops holding near a few percent (contact radius sqrt(R d) = 0.22 R at
-    /// 0.05), so 0.05 is twenty times past real loads yet well before spheres pass through each
-    /// other.
-    double max_relative_overlap = 0.05;
+    /// Largest overlap over the smaller radius of a contact (walls: the sphere's radius). The
+    /// paper's highest load, 405 bar on E = 50 GPa glass, gives a mean d/R of about 0.035 (Hertz
+    /// with a mean contact force ~3.5 p R^2), and the strongest force chains carry a few times the
+    /// mean force (d ~ F^(2/3)): about 0.1. 0.25 leaves a factor 2.5 over that and is still far
+    /// from spheres passing through each other (d = R). Lower it (e.g. 0.05) for a bed under
+    /// gravity only, where d/R stays below 1e-2, to catch a blow-up earlier.
+    double max_relative_overlap = 0.25;
     /// How far [m] a particle's centre may be behind a wall's surface (outside the container:
     /// past the cylinder, below the floor, above the plate) before it counts as escaped. 0: a
-    /// centre behind the surface means the sphere overlaps the wall by more than its radius,
-    /// twenty times the overlap bound, which only a particle shot out of the bed does.
+    /// centre behind the surface means the sphere overlaps the wall by more than its radius, four
+    /// times the overlap bound, which only a particle shot out of the bed does.
     double escape_margin = 0.0;
     /// Mechanical energy (kinetic + elastic + gravitational) [J] of a closed system (fixed walls)
     /// at some earlier step; contacts only dissipate, so the energy may not grow past it. nullopt:
     /// no energy check (a moving plate does work on the bed).
     std::optional<double> reference_energy;
-    /// Allowed growth above reference_energy, as a fraction of |reference_energy|. Velocity Verlet
-    /// at dt <= 0.3 t_R keeps the energy of a Hertz impact within 1e-4 (the energy-conservation
-    /// validation test), so 0.01 is a hundred times the integration error; a blow-up grows the
-    /// energy by orders of magnitude.
-    double energy_growth = 0.01;
+    /// Allowed growth above reference_energy, as a fraction of |reference_energy|. Velocity
+    /// Verlet's energy error is bounded and vanishes again after each contact; mid-contact it
+    /// peaks near 1% of the impact energy when a contact is resolved by only ~10 steps (a 150 m/s
+    /// impact at dt = 0.2 t_R, in the tests) and near 1e-4 at bed speeds. 0.05 covers that with
+    /// margin; a blow-up grows the energy by orders of magnitude.
+    double energy_growth = 0.05;
 };
 
 /// What the checks measured (for progress lines and logs).

@@ -137,9 +137,9 @@ struct Impact {
 };
 
 TEST(HealthCheck, TooLargeStepInterpenetratesAndIsNamed) {
-    // dt = 2 t_R at 30 m/s: the spheres close 0.9 x 30 m/s x 2 t_R = 6.5% of the radius in their
-    // first step of contact, past the 5% bound, while the true Hertz peak overlap is 3.6%.
-    Impact impact(2.0, 30.0);
+    // dt = 2 t_R at 150 m/s: the spheres close 0.9 x 150 m/s x 2 t_R = 32% of the radius in
+    // their first step of contact, past the 25% bound, while the true Hertz peak overlap is 13%.
+    Impact impact(2.0, 150.0);
     const double expected = 0.9 * impact.speed * impact.solver->dt() / kRadius;
     std::string message = "no error";
     for (int step = 0; step < 10 && message == "no error"; ++step) {
@@ -147,14 +147,14 @@ TEST(HealthCheck, TooLargeStepInterpenetratesAndIsNamed) {
         message = messageOf([&] { checkHealth(*impact.solver, impact.walls, {}); });
     }
     expectContains(message, fmt::format("overlap of particles 0 and 1 is {:.3g}% of the radius "
-                                        "(limit 5%) at step 1",
+                                        "(limit 25%) at step 1",
                                         100.0 * expected));
     expectContains(message, "is 2 t_R");
     expectContains(message, "use dt_fraction <= 0.3");
 }
 
 TEST(HealthCheck, SameImpactWithASafeStepPassesAtTheHertzOverlap) {
-    Impact impact(0.2, 30.0);
+    Impact impact(0.2, 150.0);
     // Hertz peak overlap, d = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5), m* = m/2, R* = R/2,
     // E* = E / (2 (1 - nu^2)) for two equal spheres.
     const Material& m = impact.material;
@@ -172,8 +172,8 @@ TEST(HealthCheck, SameImpactWithASafeStepPassesAtTheHertzOverlap) {
         worst =
             std::max(worst, checkHealth(*impact.solver, impact.walls, limits).max_relative_overlap);
     }
-    // Velocity Verlet at dt = 0.2 t_R (~15 steps per contact) resolves the peak within 0.2%
-    // (a Python replay of the same scheme gives 3.56% against 3.565%).
+    // Velocity Verlet at dt = 0.2 t_R (~10 steps per contact) resolves the peak within 0.2%
+    // (a Python replay of the same scheme at 30 m/s gave 3.56% against 3.565%).
     EXPECT_NEAR(worst, peak / kRadius, 0.01 * peak / kRadius);
     EXPECT_LT(worst, limits.max_relative_overlap);
 }
