@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 namespace tdem {
@@ -59,6 +60,7 @@ public:
     /// Mutable for the fields the DEM does not integrate (temperature, heat flow).
     Particles& particles() noexcept { return m_particles; }
     Walls& walls() noexcept { return m_walls; }
+    const Walls& walls() const noexcept { return m_walls; }
     const std::vector<Material>& materials() const noexcept { return m_materials; }
     const ContactTable& contactTable() const noexcept { return m_table; }
 
@@ -76,6 +78,14 @@ public:
 
     /// Called at the end of every step (e.g. coupled heat every n steps); empty: nothing.
     void setAfterStep(std::function<void()> hook) { m_after_step = std::move(hook); }
+    /// Puts back a saved clock and neighbour list (checkpoints) without recomputing anything: the
+    /// particles' forces and torques, restored with them, are those the next step() kicks with,
+    /// so the run continues bit for bit.
+    void restoreState(double time, std::uint64_t steps, NeighborList neighbors) {
+        m_time = time;
+        m_steps = steps;
+        m_neighbors = std::move(neighbors);
+    }
 
 private:
     void computeForces();
