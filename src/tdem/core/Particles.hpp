@@ -39,23 +39,12 @@ public:
 
     template <class F>
     void forEachArray(F&& f) {
-        f(id);
-        f(material);
-        f(position);
-        f(velocity);
-        f(angular_velocity);
-        f(radius);
-        f(temperature);
-        f(heat_source);
-        f(mass);
-        f(inv_mass);
-        f(inv_inertia);
-        f(heat_capacity);
-        f(force);
-        f(torque);
-        f(heat_flow);
+        forEachArrayOf(*this, f);
     }
-
+    template <class F>
+    void forEachArray(F&& f) const {
+        forEachArrayOf(*this, f);
+    }
     std::size_t size() const noexcept { return position.size(); }
     std::size_t localCount() const noexcept { return m_local_count; }
     bool empty() const noexcept { return position.empty(); }
@@ -74,6 +63,26 @@ public:
     double kineticEnergy() const noexcept;
 
 private:
+    // The one list of arrays, for const and non-const stores alike.
+    template <class Self, class F>
+    static void forEachArrayOf(Self& self, F& f) {
+        f(self.id);
+        f(self.material);
+        f(self.position);
+        f(self.velocity);
+        f(self.angular_velocity);
+        f(self.radius);
+        f(self.temperature);
+        f(self.heat_source);
+        f(self.mass);
+        f(self.inv_mass);
+        f(self.inv_inertia);
+        f(self.heat_capacity);
+        f(self.force);
+        f(self.torque);
+        f(self.heat_flow);
+    }
+
     std::size_t m_local_count = 0;
 };
 

@@ -203,7 +203,7 @@ struct Checkpoint {
     NeighborList::Reference reference;
 };
 
-std::size_t arrayCount(Particles& particles) {
+std::size_t arrayCount(const Particles& particles) {
     std::size_t count = 0;
     particles.forEachArray([&](auto&) { ++count; });
     return count;
@@ -233,8 +233,7 @@ void writePayload(ByteWriter& out, const CheckpointHeader& header, const DemSolv
     }
 
     out.tag("PART");
-    // forEachArray has no const overload; the walk below only reads.
-    auto& particles = const_cast<Particles&>(solver.particles());
+    const Particles& particles = solver.particles();
     out.value<std::uint64_t>(particles.size());
     out.value<std::uint64_t>(arrayCount(particles));
     particles.forEachArray([&](const auto& array) { out.array(array); });
