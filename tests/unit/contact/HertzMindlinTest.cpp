@@ -1,0 +1,220 @@
+#include "tdem/contact/ContactParameters.hpp"
+#include "tdem/contact/HertzMindlin.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace tdem {
+namespace {
+
+/// Glass on glass from the paper's Table 1 (E 5e10, sigma 0.2, e 0.865, mu 0.3), constants written
+/// out by hand: E* = E / (2 (1 - 0.04)), G* = E / (4 (1.8)(1.2)), alpha from ln(0.865) (see
+/// ContactParametersTest for the digits).
+ContactParameters glass() {
+    ContactParameters p;
+    p.effective_modulus = 5.0e10 / 1.92;
+    p.effective_shear_modulus = 5.0e10 / 8.64;
+    p.damping_ratio = 0.10311410095713042;
+    p.friction = 0.3;
+    return p;
+}
+
+/// Two 2 mm glass beads: R* = 1 mm, m* = half of 2500 * 4/3 pi (2 mm)^3.
+constexpr double kRadius = 0.001;
+const double kMass = 0.5 * 2500.0 * 4.0 / 3.0 * std::numbers::pi * 8e-9;
+
+Vec3 unit(const Vec3& v) { return v / norm(v); }
+
+/// The law behind a call the optimiser cannot see through: with the inputs known at compile time,
+/// each inlined copy would be folded differently (a product rounded here, fused into an FMA
+/// there), which says nothing about the law. The solver runs one compiled body on run-time data.
+[[gnu::noinline]] ContactForce evaluate(const ContactParameters& p, const ContactKinematics& k,
+                                        double dt, Vec3& history) {
+    return hertzMindlin(p, k, dt, history);
+}
+
+void expectBitwiseEqual(const Vec3& a, const Vec3& b) {
+    EXPECT_EQ(a.x, b.x);
+    EXPECT_EQ(a.y, b.y);
+    EXPECT_EQ(a.z, b.z);
+}
+
+TEST(HertzMindlin, SwappingBodiesNegatesForceBitwise) {
+    // Swapping i and j flips n, the relative velocity and the history. Every operation in the law
+    // is odd or even under that flip and IEEE rounding is symmetric under negation, so the force
+    // must be the exact negative: Newton's third law holds to the last bit. Checked sticking
+    // (small history) and sliding (history beyond the Coulomb limit).
+    const Vec3 n = unit({0.3, -0.5, 0.81});
+    const Vec3 v{0.021, 0.013, -0.034};
+    for (const double history_scale : {1e-8, 1e-5}) {
+        const Vec3 h0 = Vec3{0.4, 0.7, -0.2} * history_scale;
+        Vec3 h_ij = h0;
+        Vec3 h_ji = -h0;
+        const ContactForce f_ij = evaluate(glass(), {n, 2e-6, v, kRadius, kMass}, 1e-7, h_ij);
+        const ContactForce f_ji = evaluate(glass(), {-n, 2e-6, -v, kRadius, kMass}, 1e-7, h_ji);
+        expectBitwiseEqual(f_ji.force, -f_ij.force);
+        expectBitwiseEqual(f_ji.tangential, -f_ij.tangential);
+        EXPECT_EQ(f_ji.normal_force, f_ij.normal_force);
+        expectBitwiseEqual(h_ji, -h_ij);
+    }
+    // The contact-point velocity flips too (lever arms and spins swap with the bodies).
+    const Vec3 wi{10.0, -3.0, 4.0};
+    const Vec3 wj{-2.0, 8.0, 1.0};
+    const Vec3 vi{0.1, 0.2, 0.3};
+    const Vec3 vj{-0.3, 0.05, 0.2};
+    expectBitwiseEqual(contactVelocity(vj, vi, wj, wi, 0.002, 0.0015, -n),
+                       -contactVelocity(vi, vj, wi, wj, 0.0015, 0.002, n));
+}
+
+TEST(HertzMindlin, ContactVelocityOfRollingAndSpinning) {
+    // Sphere i (R 1 mm) on top of j (R 2 mm), n = +z. i rolls without slipping on a fixed j when
+    // v_i = w_i x (R_i n): w_i = (0, 100, 0) -> v_i = (0.1, 0, 0); the contact point is at rest.
+    const Vec3 n{0.0, 0.0, 1.0};
+    const Vec3 rolling =
+        contactVelocity({0.1, 0.0, 0.0}, {}, {0.0, 100.0, 0.0}, {}, 0.001, 0.002, n);
+    EXPECT_NEAR(norm(rolling), 0.0, 1e-17);
+    // Spin about the normal moves no contact point; a pure j spin about y moves j's top point by
+    // w x (R_j n) = (0.2, 0, 0), so i's point moves by -0.2 relative to it.
+    expectBitwiseEqual(contactVelocity({}, {}, {0.0, 0.0, 50.0}, {}, 0.001, 0.002, n), Vec3{});
+    const Vec3 j_spin = contactVelocity({}, {}, {}, {0.0, 100.0, 0.0}, 0.001, 0.002, n);
+    EXPECT_NEAR(j_spin.x, -0.2, 1e-16);
+    EXPECT_EQ(j_spin.y, 0.0);
+    EXPECT_EQ(j_spin.z, 0.0);
+}
+
+TEST(HertzMindlin, NormalForceMatchesHandValue) {
+    // d = 2 um, no damping motion: F_n = 4/3 E* sqrt(R*) d^1.5
+    //   = 4/3 * 2.6041667e10 * 0.031622777 * 2.8284271e-9 = 3.1056500 N (by hand).
+    Vec3 h;
+    const ContactForce f = hertzMindlin(glass(), {{0, 0, 1}, 2e-6, {}, kRadius, kMass}, 1e-7, h);
+    EXPECT_NEAR(f.normal_force, 3.1056500, 1e-6);
+    EXPECT_NEAR(f.force.z, 3.1056500, 1e-6);
+    EXPECT_EQ(f.force.x, 0.0);
+    // Approaching at 0.1 m/s adds eta_n v with eta_n = alpha sqrt(m* K_n) d^(1/4):
+    // m* = 4.1887902e-5, K_n = 1.0980131e9, sqrt = 214.46087, d^(1/4) = 0.037606031,
+    // eta_n = 0.10311410 * 214.46087 * 0.037606031 = 0.83161750 N s/m -> +0.083161750 N.
+    const ContactForce damped =
+        hertzMindlin(glass(), {{0, 0, 1}, 2e-6, {0, 0, -0.1}, kRadius, kMass}, 1e-7, h);
+    EXPECT_NEAR(damped.normal_force - f.normal_force, 0.083161750, 1e-8);
+}
+
+TEST(HertzMindlin, ElasticNormalForceIsEnergyDerivative) {
+    // F_n = dU/d(overlap) at rest with no history (the force on i is -grad_i U = +n dU/dd since
+    // d decreases as i moves along n). Central difference with h = 1e-3 d: truncation
+    // (h/d)^2 / 8 ~ 1.3e-7 relative, rounding ~1e-13; tolerance 1e-6 relative.
+    const ContactParameters p = glass();
+    for (const double d : {1e-8, 3e-7, 2e-5}) {
+        Vec3 h;
+        const ContactForce f = hertzMindlin(p, {{0, 0, 1}, d, {}, kRadius, kMass}, 1e-7, h);
+        const double step = 1e-3 * d;
+        const double dudd = (contactElasticEnergy(p, d + step, kRadius, {}) -
+                             contactElasticEnergy(p, d - step, kRadius, {})) /
+                            (2.0 * step);
+        EXPECT_NEAR(f.normal_force, dudd, 1e-6 * dudd) << "overlap " << d;
+    }
+}
+
+TEST(HertzMindlin, ElasticTangentialForceIsEnergyGradient) {
+    // At rest, below the Coulomb limit, F_t = -K_t xi = -dU/dxi at fixed overlap. U is quadratic
+    // in xi, so the central difference is exact up to rounding (~1e-9 relative here).
+    const ContactParameters p = glass();
+    const double d = 2e-6;
+    const Vec3 xi{2e-7, -1e-7, 0.0};
+    Vec3 h = xi;
+    const ContactForce f = hertzMindlin(p, {{0, 0, 1}, d, {}, kRadius, kMass}, 1e-7, h);
+    ASSERT_LT(norm(f.tangential), p.friction * f.normal_force);
+    const double step = 1e-9;
+    const double dudx = (contactElasticEnergy(p, d, kRadius, xi + Vec3{step, 0, 0}) -
+                         contactElasticEnergy(p, d, kRadius, xi - Vec3{step, 0, 0})) /
+                        (2.0 * step);
+    EXPECT_NEAR(f.tangential.x, -dudx, 1e-8 * std::abs(dudx));
+    // K_t = 8 G* sqrt(R* d) = 8 * 5.787037e9 * 4.472136e-5 = 2.0704333e6 N/m (by hand).
+    EXPECT_NEAR(f.tangential.y, 2.0704333e6 * 1e-7, 1e-7);
+}
+
+TEST(HertzMindlin, CoulombCapHoldsAndHistoryReproducesCappedForce) {
+    const ContactParameters p = glass();
+    const double d = 2e-6;
+    const double dt = 1e-7;
+    const Vec3 n = unit({0.1, 0.2, 1.0});
+    const Vec3 v{0.3, -0.2, 0.05}; // fast slip: the trial force is far beyond mu F_n
+    Vec3 h = cross(n, Vec3{1.0, 0.0, 0.0}) * 1e-5;
+    const ContactForce f = hertzMindlin(p, {n, d, v, kRadius, kMass}, dt, h);
+    const double ft = norm(f.tangential);
+    EXPECT_NEAR(ft, p.friction * f.normal_force, 1e-14 * ft);
+    EXPECT_LE(ft, p.friction * f.normal_force * (1.0 + 1e-15));
+    EXPECT_NEAR(dot(f.tangential, n), 0.0, 1e-15 * ft);
+    // With K_t and eta_t computed here, the stored spring plus the dashpot is the capped force,
+    // so a re-stick starts from the Coulomb limit.
+    const double kt = 8.0 * p.effective_shear_modulus * std::sqrt(kRadius * d);
+    const double eta_t = p.damping_ratio * std::sqrt(2.0 / 3.0 * kMass * kt);
+    const Vec3 vt = v - n * dot(v, n);
+    const Vec3 reproduced = -(h * kt) - vt * eta_t;
+    EXPECT_NEAR(reproduced.x, f.tangential.x, 1e-12 * ft);
+    EXPECT_NEAR(reproduced.y, f.tangential.y, 1e-12 * ft);
+    EXPECT_NEAR(reproduced.z, f.tangential.z, 1e-12 * ft);
+}
+
+TEST(HertzMindlin, SteadySlidingStaysAtCoulombLimitOpposingSlip) {
+    // From a fresh contact, slip at 3 m/s: the dashpot alone (eta_t v_t ~ 2.3 N) exceeds
+    // mu F_n = 0.93 N, so every step is capped and the force opposes the slip.
+    const ContactParameters p = glass();
+    const Vec3 n{0.0, 0.0, 1.0};
+    const Vec3 v{3.0, 0.0, 0.0};
+    Vec3 h;
+    for (int step = 0; step < 5; ++step) {
+        const ContactForce f = hertzMindlin(p, {n, 2e-6, v, kRadius, kMass}, 1e-7, h);
+        EXPECT_NEAR(f.tangential.x, -p.friction * f.normal_force, 1e-15) << "step " << step;
+        EXPECT_EQ(f.tangential.y, 0.0);
+        EXPECT_EQ(f.tangential.z, 0.0);
+    }
+}
+
+TEST(HertzMindlin, HistoryIsRotatedIntoTangentPlaneKeepingLength) {
+    // A history left from a contact whose normal has since tilted: the law must project it onto
+    // the new tangent plane and restore its length (a rigid rotation), before adding slip. With
+    // zero velocity nothing is added; friction is raised so the cap does not rescale it.
+    ContactParameters p = glass();
+    p.friction = 1e9;
+    const Vec3 n = unit({0.2, -0.4, 1.0});
+    const Vec3 old{3e-7, 1e-7, 2e-7};
+    Vec3 h = old;
+    hertzMindlin(p, {n, 2e-6, {}, kRadius, kMass}, 1e-7, h);
+    EXPECT_NEAR(dot(h, n), 0.0, 1e-15 * norm(old));
+    EXPECT_NEAR(norm(h), norm(old), 1e-15 * norm(old));
+    // Direction: the projection of the old history, n x (old x n), normalised.
+    const Vec3 expected = unit(cross(n, cross(old, n))) * norm(old);
+    EXPECT_NEAR(h.x, expected.x, 1e-15 * norm(old));
+    EXPECT_NEAR(h.y, expected.y, 1e-15 * norm(old));
+    EXPECT_NEAR(h.z, expected.z, 1e-15 * norm(old));
+    // With slip the increment v_t dt is added after the rotation.
+    Vec3 h2 = old;
+    const Vec3 v{1e-3, 2e-3, 5e-3};
+    hertzMindlin(p, {n, 2e-6, v, kRadius, kMass}, 1e-4, h2);
+    const Vec3 slip = (v - n * dot(v, n)) * 1e-4;
+    EXPECT_NEAR(norm(h2 - expected - slip), 0.0, 1e-15 * norm(old));
+}
+
+TEST(HertzMindlin, NormalForceIsClampedAtZero) {
+    // Separating fast (v_n = +5 m/s): K_n d^1.5 - eta_n v_n < 0, but the law never pulls.
+    // eta_n v_n = 0.83161750 * 5 = 4.16 N > 3.11 N elastic (values from NormalForceMatchesHand).
+    Vec3 h{1e-7, 0.0, 0.0};
+    const ContactForce f =
+        hertzMindlin(glass(), {{0, 0, 1}, 2e-6, {0.01, 0.0, 5.0}, kRadius, kMass}, 1e-7, h);
+    EXPECT_EQ(f.normal_force, 0.0);
+    // No normal force means no friction either: the whole force vanishes.
+    expectBitwiseEqual(f.force, Vec3{});
+    expectBitwiseEqual(f.tangential, Vec3{});
+}
+
+TEST(HertzMindlin, ElasticEnergyHandValue) {
+    // U = 2/5 K_n d^2.5 + 1/2 K_t |xi|^2 with d = 2 um, xi = 1e-7 m:
+    // 0.4 * 1.0980131e9 * 5.6568542e-15 = 2.4845200e-6 J; 0.5 * 2.0704333e6 * 1e-14 = 1.0352e-8 J.
+    EXPECT_NEAR(contactElasticEnergy(glass(), 2e-6, kRadius, {0.0, 1e-7, 0.0}),
+                2.4845200e-6 + 1.0352167e-8, 1e-13);
+}
+
+} // namespace
+} // namespace tdem
