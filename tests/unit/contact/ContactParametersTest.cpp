@@ -1,8 +1,8 @@
 #include "tdem/contact/ContactParameters.hpp"
+
 #include "tdem/core/Material.hpp"
 
 #include <gtest/gtest.h>
-
 #include <vector>
 
 namespace tdem {

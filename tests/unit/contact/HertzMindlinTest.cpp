@@ -1,9 +1,9 @@
-#include "tdem/contact/ContactParameters.hpp"
 #include "tdem/contact/HertzMindlin.hpp"
 
-#include <gtest/gtest.h>
+#include "tdem/contact/ContactParameters.hpp"
 
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 
 namespace tdem {
@@ -25,7 +25,9 @@ ContactParameters glass() {
 constexpr double kRadius = 0.001;
 const double kMass = 0.5 * 2500.0 * 4.0 / 3.0 * std::numbers::pi * 8e-9;
 
-Vec3 unit(const Vec3& v) { return v / norm(v); }
+Vec3 unit(const Vec3& v) {
+    return v / norm(v);
+}
 
 /// The law behind a call the optimiser cannot see through: with the inputs known at compile time,
 /// each inlined copy would be folded differently (a product rounded here, fused into an FMA

@@ -1,10 +1,10 @@
-#include "tdem/core/Error.hpp"
 #include "tdem/neighbor/CellGrid.hpp"
 
-#include <gtest/gtest.h>
+#include "tdem/core/Error.hpp"
 
 #include <algorithm>
 #include <cstdint>
+#include <gtest/gtest.h>
 #include <limits>
 #include <random>
 #include <vector>

@@ -1,12 +1,11 @@
-#include "BruteForce.hpp"
-
-#include "tdem/geometry/Wall.hpp"
 #include "tdem/neighbor/ContactSearch.hpp"
 
-#include <gtest/gtest.h>
+#include "BruteForce.hpp"
+#include "tdem/geometry/Wall.hpp"
 
 #include <cmath>
 #include <cstdint>
+#include <gtest/gtest.h>
 #include <vector>
 
 namespace tdem {
@@ -46,8 +45,8 @@ void expectMatchesBruteForce(const Particles& p, double container_radius, double
             if (overlaps[w] <= 0.0) {
                 continue;
             }
-            const Vec3 normals[3] = {{0.0, 0.0, 1.0}, {-x.x / r_xy, -x.y / r_xy, 0.0},
-                                     {0.0, 0.0, -1.0}};
+            const Vec3 normals[3] = {
+                {0.0, 0.0, 1.0}, {-x.x / r_xy, -x.y / r_xy, 0.0}, {0.0, 0.0, -1.0}};
             ASSERT_LT(k, wall_contacts.size());
             EXPECT_EQ(wall_contacts.wall[k], w);
             EXPECT_EQ(wall_contacts.particle[k], i);

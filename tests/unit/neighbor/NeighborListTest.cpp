@@ -1,16 +1,15 @@
-#include "BruteForce.hpp"
-#include "SingleThreadScope.hpp"
-
-#include "tdem/core/Error.hpp"
-#include "tdem/geometry/Wall.hpp"
 #include "tdem/neighbor/NeighborList.hpp"
 
-#include <gtest/gtest.h>
+#include "BruteForce.hpp"
+#include "SingleThreadScope.hpp"
+#include "tdem/core/Error.hpp"
+#include "tdem/geometry/Wall.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <gtest/gtest.h>
 #include <random>
 #include <vector>
 
@@ -72,7 +71,8 @@ void expectMatchesBruteForce(const NeighborList& list, const Particles& p, const
         for (std::uint32_t e = list.row_start[i]; e < list.row_start[i + 1]; ++e) {
             ASSERT_GT(list.neighbor[e], i);
             if (e > list.row_start[i]) {
-                ASSERT_LT(list.neighbor[e - 1], list.neighbor[e]) << "row " << i << " not ascending";
+                ASSERT_LT(list.neighbor[e - 1], list.neighbor[e])
+                    << "row " << i << " not ascending";
             }
         }
     }
@@ -87,7 +87,8 @@ void expectMatchesBruteForce(const NeighborList& list, const Particles& p, const
     ASSERT_EQ(list.incoming_entry.size(), list.neighbor.size());
     for (std::size_t j = 0; j < n; ++j) {
         const std::vector<std::uint32_t> got(list.incoming_entry.begin() + list.incoming_start[j],
-                                             list.incoming_entry.begin() + list.incoming_start[j + 1]);
+                                             list.incoming_entry.begin() +
+                                                 list.incoming_start[j + 1]);
         ASSERT_EQ(got, incoming[j]) << "incoming list of particle " << j;
     }
 

@@ -1,13 +1,12 @@
-#include "../neighbor/SingleThreadScope.hpp"
+#include "tdem/solver/DemSolver.hpp"
 
+#include "../neighbor/SingleThreadScope.hpp"
 #include "tdem/core/Error.hpp"
 #include "tdem/geometry/Wall.hpp"
 #include "tdem/neighbor/ContactSearch.hpp"
-#include "tdem/solver/DemSolver.hpp"
-
-#include <gtest/gtest.h>
 
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 #include <random>
 #include <vector>
