@@ -1,0 +1,100 @@
+#include "tdem/geometry/Wall.hpp"
+#include "tdem/solver/DemSolver.hpp"
+
+#include <cstdint>
+#include <gtest/gtest.h>
+#include <omp.h>
+#include <random>
+#include <vector>
+
+namespace tdem {
+namespace {
+
+constexpr double kRadius = 0.002;
+constexpr double kContainerRadius = 0.012;
+
+/// Non-overlapping spheres at seeded random positions in the container, with random velocities so
+/// that collisions (and friction, damping, wall contacts, list rebuilds) start at once.
+Particles randomColumn(std::size_t count, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    std::uniform_real_distribution<double> height(kRadius, 0.1); // solid fraction ~0.25
+    const double reach = kContainerRadius - kRadius;
+    Particles p;
+    while (p.size() < count) {
+        const Vec3 x{reach * unit(rng), reach * unit(rng), height(rng)};
+        if (x.x * x.x + x.y * x.y >= reach * reach) {
+            continue;
+        }
+        bool free = true;
+        for (const Vec3& other : p.position) {
+            free = free && norm2(x - other) >= 4.0 * kRadius * kRadius;
+        }
+        if (free) {
+            p.add(x, kRadius);
+            p.velocity.back() = Vec3{unit(rng), unit(rng), unit(rng)} * 0.5;
+        }
+    }
+    return p;
+}
+
+struct State {
+    std::vector<Vec3> position;
+    std::vector<Vec3> velocity;
+    std::vector<Vec3> angular_velocity;
+    std::size_t builds = 0;
+    std::size_t pair_contacts = 0; ///< summed over snapshots every 100 steps
+    std::size_t wall_contacts = 0;
+};
+
+State fallWithThreads(int threads) {
+    const int previous = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    Particles p = randomColumn(250, 2024);
+    Walls walls = cylinderContainer(kContainerRadius, std::nullopt);
+    Material soft; // the paper's glass, softened so that a short run has many collisions
+    soft.youngs_modulus = 5e7;
+    const std::vector<Material> materials{soft};
+    DemSettings settings;
+    settings.dt = 0.2 * rayleighTime(p, materials);
+    DemSolver solver(p, walls, materials, settings);
+    State state;
+    PairContacts pairs;
+    WallContacts wall_contacts;
+    for (int chunk = 0; chunk < 20; ++chunk) {
+        solver.run(100);
+        solver.contacts(pairs, wall_contacts);
+        state.pair_contacts += pairs.size();
+        state.wall_contacts += wall_contacts.size();
+    }
+    omp_set_num_threads(previous);
+    state.position = p.position;
+    state.velocity = p.velocity;
+    state.angular_velocity = p.angular_velocity;
+    state.builds = solver.neighbors().builds();
+    return state;
+}
+
+TEST(Determinism, OneAndTwoThreadsGiveBitwiseIdenticalState) {
+    // Every force is summed in a fixed order (per-entry forces, then per-particle gathers in
+    // ascending entry order), so the thread count must not change a single bit.
+    const State one = fallWithThreads(1);
+    const State two = fallWithThreads(2);
+    // The run must exercise what could break determinism: contacts with friction and damping,
+    // wall contacts and neighbour-list rebuilds.
+    EXPECT_GT(one.builds, 5u); // seed 2024 gives 107 builds, 138 and 53 contacts
+    EXPECT_GT(one.pair_contacts, 100u);
+    EXPECT_GT(one.wall_contacts, 20u);
+    ASSERT_EQ(one.position.size(), two.position.size());
+    std::size_t mismatches = 0;
+    for (std::size_t i = 0; i < one.position.size(); ++i) {
+        mismatches += one.position[i] == two.position[i] ? 0 : 1;
+        mismatches += one.velocity[i] == two.velocity[i] ? 0 : 1;
+        mismatches += one.angular_velocity[i] == two.angular_velocity[i] ? 0 : 1;
+    }
+    EXPECT_EQ(mismatches, 0u);
+    EXPECT_EQ(one.builds, two.builds);
+}
+
+} // namespace
+} // namespace tdem
