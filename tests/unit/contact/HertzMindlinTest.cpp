@@ -33,7 +33,7 @@ Vec3 unit(const Vec3& v) {
 /// each inlined copy would be folded differently (a product rounded here, fused into an FMA
 /// there), which says nothing about the law. The solver runs one compiled body on run-time data.
 [[gnu::noinline]] ContactForce evaluate(const ContactParameters& p, const ContactKinematics& k,
-                                        double dt, Vec3& history) {
+                                        double dt, TangentialHistory& history) {
     return hertzMindlin(p, k, dt, history);
 }
 
@@ -44,22 +44,25 @@ void expectBitwiseEqual(const Vec3& a, const Vec3& b) {
 }
 
 TEST(HertzMindlin, SwappingBodiesNegatesForceBitwise) {
-    // Swapping i and j flips n, the relative velocity and the history. Every operation in the law
-    // is odd or even under that flip and IEEE rounding is symmetric under negation, so the force
-    // must be the exact negative: Newton's third law holds to the last bit. Checked sticking
-    // (small history) and sliding (history beyond the Coulomb limit).
+    // Swapping i and j flips n, the relative velocity and the tangential spring. Every operation
+    // in the law is odd or even under that flip and IEEE rounding is symmetric under negation, so
+    // the force must be the exact negative: Newton's third law holds to the last bit. Checked
+    // sticking, sliding (spring beyond the Coulomb limit) and unloading (spring scaled down).
     const Vec3 n = unit({0.3, -0.5, 0.81});
     const Vec3 v{0.021, 0.013, -0.034};
-    for (const double history_scale : {1e-8, 1e-5}) {
-        const Vec3 h0 = Vec3{0.4, 0.7, -0.2} * history_scale;
-        Vec3 h_ij = h0;
-        Vec3 h_ji = -h0;
-        const ContactForce f_ij = evaluate(glass(), {n, 2e-6, v, kRadius, kMass}, 1e-7, h_ij);
-        const ContactForce f_ji = evaluate(glass(), {-n, 2e-6, -v, kRadius, kMass}, 1e-7, h_ji);
-        expectBitwiseEqual(f_ji.force, -f_ij.force);
-        expectBitwiseEqual(f_ji.tangential, -f_ij.tangential);
-        EXPECT_EQ(f_ji.normal_force, f_ij.normal_force);
-        expectBitwiseEqual(h_ji, -h_ij);
+    for (const double spring_scale : {1e-2, 10.0}) {
+        for (const double previous_overlap : {1e-6, 3e-6}) {
+            const Vec3 s0 = Vec3{0.4, 0.7, -0.2} * spring_scale;
+            TangentialHistory h_ij{s0, previous_overlap};
+            TangentialHistory h_ji{-s0, previous_overlap};
+            const ContactForce f_ij = evaluate(glass(), {n, 2e-6, v, kRadius, kMass}, 1e-7, h_ij);
+            const ContactForce f_ji = evaluate(glass(), {-n, 2e-6, -v, kRadius, kMass}, 1e-7, h_ji);
+            expectBitwiseEqual(f_ji.force, -f_ij.force);
+            expectBitwiseEqual(f_ji.tangential, -f_ij.tangential);
+            EXPECT_EQ(f_ji.normal_force, f_ij.normal_force);
+            expectBitwiseEqual(h_ji.spring_force, -h_ij.spring_force);
+            EXPECT_EQ(h_ji.overlap, h_ij.overlap);
+        }
     }
     // The contact-point velocity flips too (lever arms and spins swap with the bodies).
     const Vec3 wi{10.0, -3.0, 4.0};
@@ -89,7 +92,7 @@ TEST(HertzMindlin, ContactVelocityOfRollingAndSpinning) {
 TEST(HertzMindlin, NormalForceMatchesHandValue) {
     // d = 2 um, no damping motion: F_n = 4/3 E* sqrt(R*) d^1.5
     //   = 4/3 * 2.6041667e10 * 0.031622777 * 2.8284271e-9 = 3.1056500 N (by hand).
-    Vec3 h;
+    TangentialHistory h;
     const ContactForce f = hertzMindlin(glass(), {{0, 0, 1}, 2e-6, {}, kRadius, kMass}, 1e-7, h);
     EXPECT_NEAR(f.normal_force, 3.1056500, 1e-6);
     EXPECT_NEAR(f.force.z, 3.1056500, 1e-6);
@@ -97,18 +100,19 @@ TEST(HertzMindlin, NormalForceMatchesHandValue) {
     // Approaching at 0.1 m/s adds eta_n v with eta_n = alpha sqrt(m* K_n) d^(1/4):
     // m* = 4.1887902e-5, K_n = 1.0980131e9, sqrt = 214.46087, d^(1/4) = 0.037606031,
     // eta_n = 0.10311410 * 214.46087 * 0.037606031 = 0.83161750 N s/m -> +0.083161750 N.
+    h = {};
     const ContactForce damped =
         hertzMindlin(glass(), {{0, 0, 1}, 2e-6, {0, 0, -0.1}, kRadius, kMass}, 1e-7, h);
     EXPECT_NEAR(damped.normal_force - f.normal_force, 0.083161750, 1e-8);
 }
 
 TEST(HertzMindlin, ElasticNormalForceIsEnergyDerivative) {
-    // F_n = dU/d(overlap) at rest with no history (the force on i is -grad_i U = +n dU/dd since
+    // F_n = dU/d(overlap) at rest with no spring (the force on i is -grad_i U = +n dU/dd since
     // d decreases as i moves along n). Central difference with h = 1e-3 d: truncation
     // (h/d)^2 / 8 ~ 1.3e-7 relative, rounding ~1e-13; tolerance 1e-6 relative.
     const ContactParameters p = glass();
     for (const double d : {1e-8, 3e-7, 2e-5}) {
-        Vec3 h;
+        TangentialHistory h;
         const ContactForce f = hertzMindlin(p, {{0, 0, 1}, d, {}, kRadius, kMass}, 1e-7, h);
         const double step = 1e-3 * d;
         const double dudd = (contactElasticEnergy(p, d + step, kRadius, {}) -
@@ -118,22 +122,40 @@ TEST(HertzMindlin, ElasticNormalForceIsEnergyDerivative) {
     }
 }
 
-TEST(HertzMindlin, ElasticTangentialForceIsEnergyGradient) {
-    // At rest, below the Coulomb limit, F_t = -K_t xi = -dU/dxi at fixed overlap. U is quadratic
-    // in xi, so the central difference is exact up to rounding (~1e-9 relative here).
+TEST(HertzMindlin, SpringIncrementIsStiffnessTimesSlip) {
+    // Below the Coulomb limit at constant overlap: dF_s = -K_t v_t dt and F_t = F_s - eta_t v_t,
+    // with K_t = 8 G* sqrt(R* d) = 8 * 5.787037e9 * 4.472136e-5 = 2.0704333e6 N/m and
+    // eta_t = alpha sqrt(2/3 m* K_t) = 0.10311410 * sqrt(5.7817e1) = 0.78405 N s/m (by hand).
     const ContactParameters p = glass();
     const double d = 2e-6;
-    const Vec3 xi{2e-7, -1e-7, 0.0};
-    Vec3 h = xi;
-    const ContactForce f = hertzMindlin(p, {{0, 0, 1}, d, {}, kRadius, kMass}, 1e-7, h);
+    const Vec3 v{0.01, -0.02, 0.0};
+    const double dt = 1e-6;
+    TangentialHistory h{{0.1, 0.05, 0.0}, d};
+    const ContactForce f = hertzMindlin(p, {{0, 0, 1}, d, v, kRadius, kMass}, dt, h);
     ASSERT_LT(norm(f.tangential), p.friction * f.normal_force);
-    const double step = 1e-9;
-    const double dudx = (contactElasticEnergy(p, d, kRadius, xi + Vec3{step, 0, 0}) -
-                         contactElasticEnergy(p, d, kRadius, xi - Vec3{step, 0, 0})) /
-                        (2.0 * step);
-    EXPECT_NEAR(f.tangential.x, -dudx, 1e-8 * std::abs(dudx));
-    // K_t = 8 G* sqrt(R* d) = 8 * 5.787037e9 * 4.472136e-5 = 2.0704333e6 N/m (by hand).
-    EXPECT_NEAR(f.tangential.y, 2.0704333e6 * 1e-7, 1e-7);
+    const double kt = 2.0704333e6;
+    EXPECT_NEAR(h.spring_force.x, 0.1 - kt * 0.01 * dt, 1e-8);
+    EXPECT_NEAR(h.spring_force.y, 0.05 + kt * 0.02 * dt, 1e-8);
+    EXPECT_EQ(h.spring_force.z, 0.0);
+    EXPECT_EQ(h.overlap, d);
+    const double eta_t = 0.10311410095713042 * std::sqrt(2.0 / 3.0 * kMass * kt);
+    EXPECT_NEAR(eta_t, 0.78405, 1e-5);
+    EXPECT_NEAR(f.tangential.x, h.spring_force.x - eta_t * 0.01, 1e-9);
+    EXPECT_NEAR(f.tangential.y, h.spring_force.y + eta_t * 0.02, 1e-9);
+}
+
+TEST(HertzMindlin, UnloadingScalesSpringWithStiffness) {
+    // When the overlap falls from d0 to d, the spring is scaled by K_t(d)/K_t(d0) = sqrt(d/d0),
+    // so it vanishes with the contact; loading leaves it unchanged (friction raised: no cap).
+    ContactParameters p = glass();
+    p.friction = 1e9;
+    TangentialHistory unloading{{0.2, 0.0, 0.0}, 4e-6};
+    hertzMindlin(p, {{0, 0, 1}, 1e-6, {}, kRadius, kMass}, 1e-7, unloading);
+    EXPECT_NEAR(unloading.spring_force.x, 0.2 * 0.5, 1e-16);
+    EXPECT_EQ(unloading.overlap, 1e-6);
+    TangentialHistory loading{{0.2, 0.0, 0.0}, 1e-6};
+    hertzMindlin(p, {{0, 0, 1}, 4e-6, {}, kRadius, kMass}, 1e-7, loading);
+    EXPECT_EQ(loading.spring_force.x, 0.2);
 }
 
 TEST(HertzMindlin, CoulombCapHoldsAndHistoryReproducesCappedForce) {
@@ -141,31 +163,32 @@ TEST(HertzMindlin, CoulombCapHoldsAndHistoryReproducesCappedForce) {
     const double d = 2e-6;
     const double dt = 1e-7;
     const Vec3 n = unit({0.1, 0.2, 1.0});
-    const Vec3 v{0.3, -0.2, 0.05}; // fast slip: the trial force is far beyond mu F_n
-    Vec3 h = cross(n, Vec3{1.0, 0.0, 0.0}) * 1e-5;
+    const Vec3 v{0.3, -0.2, 0.05};
+    // A spring of 5 N in the tangent plane: far beyond mu F_n = 0.93 N.
+    TangentialHistory h{cross(n, Vec3{1.0, 0.0, 0.0}) * 5.0, d};
     const ContactForce f = hertzMindlin(p, {n, d, v, kRadius, kMass}, dt, h);
     const double ft = norm(f.tangential);
     EXPECT_NEAR(ft, p.friction * f.normal_force, 1e-14 * ft);
     EXPECT_LE(ft, p.friction * f.normal_force * (1.0 + 1e-15));
     EXPECT_NEAR(dot(f.tangential, n), 0.0, 1e-15 * ft);
-    // With K_t and eta_t computed here, the stored spring plus the dashpot is the capped force,
-    // so a re-stick starts from the Coulomb limit.
+    // With eta_t computed here, the stored spring minus the dashpot is the capped force, so a
+    // re-stick starts from the Coulomb limit.
     const double kt = 8.0 * p.effective_shear_modulus * std::sqrt(kRadius * d);
     const double eta_t = p.damping_ratio * std::sqrt(2.0 / 3.0 * kMass * kt);
     const Vec3 vt = v - n * dot(v, n);
-    const Vec3 reproduced = -(h * kt) - vt * eta_t;
-    EXPECT_NEAR(reproduced.x, f.tangential.x, 1e-12 * ft);
-    EXPECT_NEAR(reproduced.y, f.tangential.y, 1e-12 * ft);
-    EXPECT_NEAR(reproduced.z, f.tangential.z, 1e-12 * ft);
+    const Vec3 reproduced = h.spring_force - vt * eta_t;
+    EXPECT_NEAR(reproduced.x, f.tangential.x, 1e-14 * ft);
+    EXPECT_NEAR(reproduced.y, f.tangential.y, 1e-14 * ft);
+    EXPECT_NEAR(reproduced.z, f.tangential.z, 1e-14 * ft);
 }
 
 TEST(HertzMindlin, SteadySlidingStaysAtCoulombLimitOpposingSlip) {
-    // From a fresh contact, slip at 3 m/s: the dashpot alone (eta_t v_t ~ 2.3 N) exceeds
+    // From a fresh contact, slip at 3 m/s: the dashpot alone (eta_t v_t ~ 2.4 N) exceeds
     // mu F_n = 0.93 N, so every step is capped and the force opposes the slip.
     const ContactParameters p = glass();
     const Vec3 n{0.0, 0.0, 1.0};
     const Vec3 v{3.0, 0.0, 0.0};
-    Vec3 h;
+    TangentialHistory h;
     for (int step = 0; step < 5; ++step) {
         const ContactForce f = hertzMindlin(p, {n, 2e-6, v, kRadius, kMass}, 1e-7, h);
         EXPECT_NEAR(f.tangential.x, -p.friction * f.normal_force, 1e-15) << "step " << step;
@@ -174,35 +197,36 @@ TEST(HertzMindlin, SteadySlidingStaysAtCoulombLimitOpposingSlip) {
     }
 }
 
-TEST(HertzMindlin, HistoryIsRotatedIntoTangentPlaneKeepingLength) {
-    // A history left from a contact whose normal has since tilted: the law must project it onto
-    // the new tangent plane and restore its length (a rigid rotation), before adding slip. With
-    // zero velocity nothing is added; friction is raised so the cap does not rescale it.
+TEST(HertzMindlin, SpringIsRotatedIntoTangentPlaneKeepingLength) {
+    // A spring left from a contact whose normal has since tilted: the law must project it onto
+    // the new tangent plane and restore its length (a rigid rotation) before adding slip. With
+    // zero velocity nothing is added; friction is raised so the cap does not rescale it, and the
+    // overlap is unchanged so the unloading scale is 1.
     ContactParameters p = glass();
     p.friction = 1e9;
     const Vec3 n = unit({0.2, -0.4, 1.0});
-    const Vec3 old{3e-7, 1e-7, 2e-7};
-    Vec3 h = old;
+    const Vec3 old{0.3, 0.1, 0.2};
+    TangentialHistory h{old, 2e-6};
     hertzMindlin(p, {n, 2e-6, {}, kRadius, kMass}, 1e-7, h);
-    EXPECT_NEAR(dot(h, n), 0.0, 1e-15 * norm(old));
-    EXPECT_NEAR(norm(h), norm(old), 1e-15 * norm(old));
-    // Direction: the projection of the old history, n x (old x n), normalised.
+    const Vec3& s = h.spring_force;
+    EXPECT_NEAR(dot(s, n), 0.0, 1e-15 * norm(old));
+    EXPECT_NEAR(norm(s), norm(old), 1e-15 * norm(old));
+    // Direction: the projection of the old spring, n x (old x n), normalised.
     const Vec3 expected = unit(cross(n, cross(old, n))) * norm(old);
-    EXPECT_NEAR(h.x, expected.x, 1e-15 * norm(old));
-    EXPECT_NEAR(h.y, expected.y, 1e-15 * norm(old));
-    EXPECT_NEAR(h.z, expected.z, 1e-15 * norm(old));
-    // With slip the increment v_t dt is added after the rotation.
-    Vec3 h2 = old;
-    const Vec3 v{1e-3, 2e-3, 5e-3};
-    hertzMindlin(p, {n, 2e-6, v, kRadius, kMass}, 1e-4, h2);
-    const Vec3 slip = (v - n * dot(v, n)) * 1e-4;
-    EXPECT_NEAR(norm(h2 - expected - slip), 0.0, 1e-15 * norm(old));
+    EXPECT_NEAR(s.x, expected.x, 1e-15 * norm(old));
+    EXPECT_NEAR(s.y, expected.y, 1e-15 * norm(old));
+    EXPECT_NEAR(s.z, expected.z, 1e-15 * norm(old));
+    // A spring along the new normal has no tangential part left: it is dropped, not blown up
+    // from rounding noise to its old length in a random direction.
+    TangentialHistory along{n * 0.3, 2e-6};
+    hertzMindlin(p, {n, 2e-6, {}, kRadius, kMass}, 1e-7, along);
+    EXPECT_LT(norm(along.spring_force), 1e-12);
 }
 
 TEST(HertzMindlin, NormalForceIsClampedAtZero) {
     // Separating fast (v_n = +5 m/s): K_n d^1.5 - eta_n v_n < 0, but the law never pulls.
     // eta_n v_n = 0.83161750 * 5 = 4.16 N > 3.11 N elastic (values from NormalForceMatchesHand).
-    Vec3 h{1e-7, 0.0, 0.0};
+    TangentialHistory h{{0.1, 0.0, 0.0}, 2e-6};
     const ContactForce f =
         hertzMindlin(glass(), {{0, 0, 1}, 2e-6, {0.01, 0.0, 5.0}, kRadius, kMass}, 1e-7, h);
     EXPECT_EQ(f.normal_force, 0.0);
@@ -212,10 +236,10 @@ TEST(HertzMindlin, NormalForceIsClampedAtZero) {
 }
 
 TEST(HertzMindlin, ElasticEnergyHandValue) {
-    // U = 2/5 K_n d^2.5 + 1/2 K_t |xi|^2 with d = 2 um, xi = 1e-7 m:
-    // 0.4 * 1.0980131e9 * 5.6568542e-15 = 2.4845200e-6 J; 0.5 * 2.0704333e6 * 1e-14 = 1.0352e-8 J.
-    EXPECT_NEAR(contactElasticEnergy(glass(), 2e-6, kRadius, {0.0, 1e-7, 0.0}),
-                2.4845200e-6 + 1.0352167e-8, 1e-13);
+    // U = 2/5 K_n d^2.5 + |F_s|^2 / (2 K_t) with d = 2 um, F_s = 0.2 N:
+    // 0.4 * 1.0980131e9 * 5.6568542e-15 = 2.4845200e-6 J; 0.04 / (2 * 2.0704333e6) = 9.6597e-9 J.
+    EXPECT_NEAR(contactElasticEnergy(glass(), 2e-6, kRadius, {{0.0, 0.2, 0.0}, 2e-6}),
+                2.4845200e-6 + 9.6598e-9, 1e-13);
 }
 
 } // namespace

@@ -244,10 +244,13 @@ TEST(NeighborList, RebuildCarriesHistoryOfPairsStillListed) {
     list.build(p, walls, skin);
     // A history that names its pair, so a value carried to the wrong entry is caught.
     auto pair_history = [](std::uint32_t i, std::uint32_t j) {
-        return Vec3{static_cast<double>(i), static_cast<double>(j), 1.0};
+        return TangentialHistory{{static_cast<double>(i), static_cast<double>(j), 1.0}, 1e-6 * j};
     };
     auto wall_history = [](std::uint32_t i, std::size_t w) {
-        return Vec3{static_cast<double>(i), static_cast<double>(w), 2.0};
+        return TangentialHistory{{static_cast<double>(i), static_cast<double>(w), 2.0}, 1e-6 * i};
+    };
+    auto same = [](const TangentialHistory& a, const TangentialHistory& b) {
+        return a.spring_force == b.spring_force && a.overlap == b.overlap;
     };
     const std::vector<Pair> before = listedPairs(list);
     for (std::size_t e = 0; e < before.size(); ++e) {
@@ -276,10 +279,10 @@ TEST(NeighborList, RebuildCarriesHistoryOfPairsStillListed) {
         const auto [i, j] = after[e];
         if (std::binary_search(before.begin(), before.end(), after[e])) {
             ++carried;
-            EXPECT_EQ(list.history[e], pair_history(i, j)) << "pair " << i << ", " << j;
+            EXPECT_TRUE(same(list.history[e], pair_history(i, j))) << "pair " << i << ", " << j;
         } else {
             ++fresh;
-            EXPECT_EQ(list.history[e], Vec3{}) << "new pair " << i << ", " << j;
+            EXPECT_TRUE(same(list.history[e], {})) << "new pair " << i << ", " << j;
         }
     }
     std::size_t wall_carried = 0;
@@ -290,10 +293,10 @@ TEST(NeighborList, RebuildCarriesHistoryOfPairsStillListed) {
             const std::uint32_t i = entries.particle[k];
             if (std::binary_search(wall_before[w].begin(), wall_before[w].end(), i)) {
                 ++wall_carried;
-                EXPECT_EQ(entries.history[k], wall_history(i, w));
+                EXPECT_TRUE(same(entries.history[k], wall_history(i, w)));
             } else {
                 ++wall_fresh;
-                EXPECT_EQ(entries.history[k], Vec3{});
+                EXPECT_TRUE(same(entries.history[k], {}));
             }
         }
     }
