@@ -8,12 +8,12 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <fmt/format.h>
-#include <omp.h>
 #include <fstream>
 #include <numbers>
+#include <omp.h>
 #include <random>
 #include <sstream>
 
@@ -203,17 +203,19 @@ Bed makeDenseBed(const BedSpec& spec) {
     // to its new equilibrium. That takes about one period of the column's slowest (compression)
     // mode, ~900 steps at 5e6 Pa, growing as E^(1/6) in steps (period ~ E^(-1/3), dt ~ E^(-1/2)):
     // each stage gets two.
-    for (double e = 10.0 * soft.youngs_modulus; e <= spec.youngs_modulus * (1.0 + 1e-12); e *= 10.0) {
+    for (double e = 10.0 * soft.youngs_modulus; e <= spec.youngs_modulus * (1.0 + 1e-12);
+         e *= 10.0) {
         Material stage = soft;
         stage.youngs_modulus = e;
-        const auto steps = static_cast<std::uint64_t>(1800.0 * std::pow(e / soft.youngs_modulus, 1.0 / 6.0));
+        const auto steps =
+            static_cast<std::uint64_t>(1800.0 * std::pow(e / soft.youngs_modulus, 1.0 / 6.0));
         bed.stats.steps += relax(p, bed.walls, stage, 0.0, steps, steps, true);
     }
     // Stopping all particles also stops the few that are still falling into contact (gaps of a
     // few overlaps); let them land with the real damping before the bed is frozen.
     Material last = soft;
     last.youngs_modulus = spec.youngs_modulus;
-    bed.stats.steps += relax(p, bed.walls, last, 0.0, 2500, 2500, false);
+    bed.stats.steps += relax(p, bed.walls, last, 0.0, 6000, 6000, false);
     for (std::size_t i = 0; i < p.size(); ++i) {
         p.velocity[i] = {};
         p.angular_velocity[i] = {};
@@ -292,8 +294,8 @@ Bed loadOrMakeDenseBed(const BedSpec& spec, const std::string& cache_path) {
         std::istringstream made(line);
         std::string word;
         BedStats making;
-        made >> word >> making.steps >> word >> making.seconds;
-        std::getline(in, line); // column names
+        made >> word >> word >> making.steps >> word >> making.seconds; // # steps N seconds S
+        std::getline(in, line);                                         // column names
         while (std::getline(in, line)) {
             std::replace(line.begin(), line.end(), ',', ' ');
             std::istringstream fields(line);

@@ -5,10 +5,15 @@
 #include "tdem/neighbor/NeighborList.hpp"
 #include "tdem/solver/DemSolver.hpp"
 
+#include <algorithm>
+#include <array>
 #include <benchmark/benchmark.h>
+#include <cmath>
 #include <cstdio>
 #include <fmt/format.h>
+#include <numeric>
 #include <omp.h>
+#include <vector>
 
 namespace tdem::bench {
 namespace {
@@ -26,6 +31,30 @@ const Bed& denseBed() {
                      s.wall_contacts_per_particle, s.kinetic_energy,
                      static_cast<unsigned long long>(s.steps), s.seconds);
         return made;
+    }();
+    return bed;
+}
+
+/// The same bed with particles renumbered in cell order (cells of one diameter, x fastest, then
+/// y, then z), so that neighbours are mostly close in memory. The engine does not sort; this
+/// measures what sorting would give (the made bed is numbered in random insertion order).
+const Bed& sortedDenseBed() {
+    static const Bed bed = [] {
+        Bed sorted = denseBed();
+        Particles& p = sorted.particles;
+        const double cell = 2.0 * p.radius.front();
+        auto key = [&](std::uint32_t i) {
+            const Vec3& x = p.position[i];
+            return std::array<long, 3>{std::lround(std::floor(x.z / cell)),
+                                       std::lround(std::floor(x.y / cell)),
+                                       std::lround(std::floor(x.x / cell))};
+        };
+        std::vector<std::uint32_t> order(p.size());
+        std::iota(order.begin(), order.end(), 0u);
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+        p.permute(order);
+        return sorted;
     }();
     return bed;
 }
@@ -51,9 +80,9 @@ void neighborBuild(benchmark::State& state) {
     state.counters["entries_per_particle"] = perParticle(list.pairEntries(), bed.particles);
 }
 
-void demStep(benchmark::State& state) {
+void demStep(benchmark::State& state, bool sorted) {
     omp_set_num_threads(static_cast<int>(state.range(0)));
-    const Bed& bed = denseBed();
+    const Bed& bed = sorted ? sortedDenseBed() : denseBed();
     Particles p = bed.particles;
     Walls walls = bed.walls;
     DemSettings settings;
@@ -82,8 +111,15 @@ BENCHMARK(neighborBuild)
     ->Arg(2)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(demStep)
+BENCHMARK_CAPTURE(demStep, as_made, false)
     ->Name("DEM/Step")
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(demStep, cell_sorted, true)
+    ->Name("DEM/StepCellSorted")
     ->ArgName("threads")
     ->Arg(1)
     ->Arg(2)

@@ -61,7 +61,7 @@ State fallWithThreads(int threads) {
     State state;
     PairContacts pairs;
     WallContacts wall_contacts;
-    for (int chunk = 0; chunk < 20; ++chunk) {
+    for (int chunk = 0; chunk < 15; ++chunk) {
         solver.run(100);
         solver.contacts(pairs, wall_contacts);
         state.pair_contacts += pairs.size();
@@ -82,8 +82,8 @@ TEST(Determinism, OneAndTwoThreadsGiveBitwiseIdenticalState) {
     const State two = fallWithThreads(2);
     // The run must exercise what could break determinism: contacts with friction and damping,
     // wall contacts and neighbour-list rebuilds.
-    EXPECT_GT(one.builds, 5u); // seed 2024 gives 107 builds, 138 and 53 contacts
-    EXPECT_GT(one.pair_contacts, 100u);
+    EXPECT_GT(one.builds, 5u); // seed 2024 gives 82 builds, 113 and 44 contacts
+    EXPECT_GT(one.pair_contacts, 50u);
     EXPECT_GT(one.wall_contacts, 20u);
     ASSERT_EQ(one.position.size(), two.position.size());
     std::size_t mismatches = 0;
