@@ -57,6 +57,7 @@ State fallWithThreads(int threads) {
     const std::vector<Material> materials{soft};
     DemSettings settings;
     settings.dt = 0.2 * rayleighTime(p, materials);
+    settings.parallel_threshold = 0; // a small bed, but every loop must really run on 2 threads
     DemSolver solver(p, walls, materials, settings);
     State state;
     PairContacts pairs;
