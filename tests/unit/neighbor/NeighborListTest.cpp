@@ -187,6 +187,8 @@ TEST(NeighborList, NeedsRebuildExactlyWhenItsGuaranteeCouldBreak) {
         const double plate_move = std::abs(plateHeight(walls) - reference_plate);
         const bool must_rebuild = 2.0 * max_move > skin || max_move + plate_move > skin;
         ASSERT_EQ(list.needsRebuild(p, walls), must_rebuild) << "step " << s;
+        // The solver's form, with the displacement it measured in its drift pass.
+        ASSERT_EQ(list.needsRebuild(max_move, walls), must_rebuild) << "step " << s;
         if (must_rebuild) {
             list.build(p, walls, skin);
             expectMatchesBruteForce(list, p, walls, skin);
