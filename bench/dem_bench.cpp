@@ -128,15 +128,3 @@ BENCHMARK_CAPTURE(demStep, cell_sorted, true)
 
 } // namespace
 } // namespace tdem::bench
-
-// bench/CMakeLists.txt links benchmark::benchmark without a main; every bench file may carry this
-// weak one (the linker keeps one of them, and any strong BENCHMARK_MAIN() wins).
-__attribute__((weak)) int main(int argc, char** argv) {
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
-        return 1;
-    }
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
-}
