@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
     CLI::App* run = app.add_subcommand("run", "run the stages of a case file");
     run->add_option("CASE", case_file, "case file (TOML)")->required()->check(CLI::ExistingFile);
     add_run_options(run);
+    run->add_flag("--resume", options.resume,
+                  "continue from the newest valid checkpoint in DIR/checkpoints");
 
     CLI::App* check = app.add_subcommand("check", "validate a case file and print derived numbers");
     check->add_option("CASE", case_file, "case file (TOML)")->required()->check(CLI::ExistingFile);

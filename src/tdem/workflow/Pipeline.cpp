@@ -4,6 +4,7 @@
 #include "tdem/analysis/ContactStatistics.hpp"
 #include "tdem/core/Error.hpp"
 #include "tdem/io/AtomicFile.hpp"
+#include "tdem/io/Checkpoint.hpp"
 #include "tdem/io/CaseFile.hpp"
 #include "tdem/io/Csv.hpp"
 #include "tdem/io/Json.hpp"
@@ -11,6 +12,7 @@
 #include "tdem/io/Vtk.hpp"
 #include "tdem/neighbor/ContactSearch.hpp"
 #include "tdem/solver/DemSolver.hpp"
+#include "tdem/solver/HealthCheck.hpp"
 #include "tdem/workflow/Compress.hpp"
 #include "tdem/workflow/CoupledHeat.hpp"
 #include "tdem/workflow/HeatStage.hpp"
@@ -189,27 +191,100 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
         omp_set_num_threads(threads);
     }
     fs::create_directories(out);
-    writeFileAtomic(out / "case.toml", toToml(config));
     Progress progress(options.quiet);
     const auto run_start = Clock::now();
 
     Bed bed = makeBed(config);
     DemSolver solver = makeSolver(config, bed);
+    const std::string case_toml = toToml(config);
+    const fs::path checkpoints = out / "checkpoints";
+    std::optional<CheckpointHeader> resumed;
+    if (options.resume) {
+        const auto file = newestValidCheckpoint(
+            checkpoints, [](const fs::path& skipped, const std::string& why) {
+                fmt::print(stderr, "tdem: skipping checkpoint {}: {}\n", skipped.string(), why);
+            });
+        if (!file) {
+            throw Error(fmt::format("--resume: no valid checkpoint in {}; run without --resume "
+                                    "to start afresh",
+                                    checkpoints.string()));
+        }
+        if (readCheckpointHeader(*file).case_toml != case_toml) {
+            throw Error(fmt::format("--resume: the case has changed since {} was written; run "
+                                    "the original case, or start afresh without --resume",
+                                    file->string()));
+        }
+        resumed = restoreCheckpoint(*file, solver);
+        fmt::print(stderr, "tdem: resuming from {} (stage {}, step {}, t = {:.6g} s)\n",
+                   file->string(), resumed->stage, solver.stepCount(), solver.time());
+    }
+    writeFileAtomic(out / "case.toml", case_toml);
+
+    // Stages in order; with --resume those before the checkpoint's stage are skipped, and that
+    // stage too if it had finished.
+    enum class Plan { Skip, Continue, Fresh };
+    const std::vector<std::string> order{"settle", "simulate", "compress", "heat"};
+    auto plan = [&](const std::string& stage) {
+        if (!resumed) {
+            return Plan::Fresh;
+        }
+        const auto at = [&](const std::string& name) {
+            return std::find(order.begin(), order.end(), name) - order.begin();
+        };
+        if (at(stage) < at(resumed->stage)) {
+            return Plan::Skip;
+        }
+        if (at(stage) == at(resumed->stage)) {
+            return resumed->progressValue("done") ? Plan::Skip : Plan::Continue;
+        }
+        return Plan::Fresh;
+    };
+    // Safe points (between steps, at a stage's checks): blow-up check, then a checkpoint when
+    // output.checkpoint_interval wall seconds have passed. A run that blows up stops with the
+    // cause and keeps its last good checkpoint.
+    const HealthLimits limits;
+    auto last_checkpoint = Clock::now();
+    auto checkpoint = [&](const std::string& stage,
+                          std::vector<std::pair<std::string, double>> values) {
+        fs::create_directories(checkpoints);
+        writeCheckpoint(checkpointPath(checkpoints, solver.stepCount()),
+                        CheckpointHeader{stage, std::move(values), case_toml, ""}, solver);
+        pruneCheckpoints(checkpoints, 2);
+        last_checkpoint = Clock::now();
+    };
+    auto safe_point = [&](const std::string& stage,
+                          std::vector<std::pair<std::string, double>> values) {
+        checkHealth(solver, solver.walls(), limits);
+        if (secondsSince(last_checkpoint) >= config.output.checkpoint_interval) {
+            checkpoint(stage, std::move(values));
+        }
+    };
+
     Json study = Json::object();
     study["case"] = config.source.string();
     study["particles"] = bed.particles.localCount();
     study["dt"] = solver.dt();
     study["rayleigh_time"] = rayleighTime(bed.particles, bed.materials);
     study["threads"] = omp_get_max_threads();
+    if (resumed) {
+        study["resumed_at_stage"] = resumed->stage;
+        study["resumed_at_time"] = solver.time();
+    }
     std::optional<CoupledHeat> coupled;
     if (config.heat && config.heat->coupled) {
         coupled.emplace(config, solver);
         solver.setAfterStep([&coupled] { coupled->afterStep(); });
     }
 
-    if (config.settle) {
+    if (config.settle && plan("settle") != Plan::Skip) {
         const auto start = Clock::now();
         StageOutput output(out / "settle", config.output.vtk);
+        std::optional<SettleStart> from;
+        if (plan("settle") == Plan::Continue) {
+            from = SettleStart{resumed->progressValue("start_time").value_or(0.0),
+                               static_cast<std::uint64_t>(
+                                   resumed->progressValue("start_step").value_or(0.0))};
+        }
         const double dt = solver.dt();
         const SettleSettings settings{config.settle->max_time,
                                       config.settle->kinetic_energy_per_particle,
@@ -218,12 +293,17 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
         const std::uint64_t frame_every =
             stepsFor(config.output.vtk_interval, dt);
         std::uint64_t last_frame = 0;
-        const SettleResult result = settle(solver, settings, progress, [&] {
-            if (solver.stepCount() - last_frame >= frame_every) {
-                output.frame(bed.particles, solver.time());
-                last_frame = solver.stepCount();
-            }
-        });
+        const SettleResult result = settle(
+            solver, settings, progress,
+            [&](const SettleStart& began) {
+                if (solver.stepCount() - last_frame >= frame_every) {
+                    output.frame(bed.particles, solver.time());
+                    last_frame = solver.stepCount();
+                }
+                safe_point("settle", {{"start_time", began.time},
+                                      {"start_step", static_cast<double>(began.step)}});
+            },
+            from);
         output.frame(bed.particles, solver.time());
         Json summary = packingSummary(config, solver);
         summary["ended_by"] = result.endedBy();
@@ -234,20 +314,28 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
         summary["wall_time_s"] = secondsSince(start);
         output.save(solver, summary);
         study["settle"] = summary;
+        checkpoint("settle", {{"done", 1.0}});
     }
 
-    if (config.simulate) {
+    if (config.simulate && plan("simulate") != Plan::Skip) {
         const auto start = Clock::now();
         StageOutput output(out / "simulate", config.output.vtk);
         const std::uint64_t steps = stepsFor(config.simulate->duration, solver.dt());
         const std::uint64_t chunk = std::max<std::uint64_t>(1, steps / 100);
+        const std::uint64_t first_step =
+            plan("simulate") == Plan::Continue
+                ? static_cast<std::uint64_t>(resumed->progressValue("start_step").value_or(0.0))
+                : solver.stepCount();
         progress.start("simulate", config.simulate->duration);
-        for (std::uint64_t done = 0; done < steps;) {
+        for (std::uint64_t done = solver.stepCount() - first_step; done < steps;) {
             const std::uint64_t now = std::min(chunk, steps - done);
             solver.run(now);
             done += now;
             progress.update(solver.time(), solver.stepCount(),
                             static_cast<double>(done) / static_cast<double>(steps));
+            if (done < steps) {
+                safe_point("simulate", {{"start_step", static_cast<double>(first_step)}});
+            }
         }
         progress.finish(fmt::format("{} steps", steps));
         output.frame(bed.particles, solver.time());
@@ -258,6 +346,7 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
         summary["wall_time_s"] = secondsSince(start);
         output.save(solver, summary);
         study["simulate"] = summary;
+        checkpoint("simulate", {{"done", 1.0}});
     }
 
     // Beds the heat stage works on: each compressed bed, else the bed as the DEM left it.
@@ -268,7 +357,21 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
     };
     std::vector<SavedBed> saved_beds;
 
-    if (config.compress) {
+    if (config.compress && plan("compress") == Plan::Skip && config.heat && !config.heat->coupled) {
+        // Resumed after the compression: its beds are on disk, their plate heights in the
+        // checkpoint.
+        for (std::size_t k = 0; k < config.compress->target_pressures.size(); ++k) {
+            const std::string label = pressureLabel(config.compress->target_pressures[k]);
+            const auto plate_z = resumed->progressValue(fmt::format("plate_z_{}", k));
+            if (plate_z) {
+                saved_beds.push_back(
+                    {label, readParticleFile(out / "compress" / label / "state.csv").particles,
+                     *plate_z});
+            }
+        }
+    }
+    if (config.compress && plan("compress") != Plan::Skip) {
+        // Compression restarts from the last finished stage: its checkpoints come at its end.
         const auto start = Clock::now();
         const CompressConfig& c = *config.compress;
         StageOutput output(out / "compress", config.output.vtk);
@@ -311,6 +414,11 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
         summary["wall_time_s"] = secondsSince(start);
         writeJsonFile(output.dir() / "summary.json", summary);
         study["compress"] = summary;
+        std::vector<std::pair<std::string, double>> values{{"done", 1.0}};
+        for (std::size_t k = 0; k < result.targets.size(); ++k) {
+            values.emplace_back(fmt::format("plate_z_{}", k), result.targets[k].plate.plate_z);
+        }
+        checkpoint("compress", std::move(values));
     }
 
     if (coupled) {
@@ -319,7 +427,7 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
         Json summary = coupled->summary();
         writeJsonFile(out / "heat" / "summary.json", summary);
         study["heat"] = summary;
-    } else if (config.heat) {
+    } else if (config.heat && plan("heat") != Plan::Skip) {
         const auto start = Clock::now();
         if (saved_beds.empty()) {
             double plate_z = plateHeight(bed.walls);
@@ -343,6 +451,7 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
         summary["beds"] = heated;
         summary["wall_time_s"] = secondsSince(start);
         study["heat"] = summary;
+        checkpoint("heat", {{"done", 1.0}});
     }
 
     study["plate_z"] = plateHeight(bed.walls);

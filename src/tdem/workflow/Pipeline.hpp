@@ -11,6 +11,9 @@ struct RunOptions {
     std::filesystem::path output_dir; ///< empty: the case's output.dir
     int threads = 0;                  ///< 0: the case's simulation.threads, then OpenMP's default
     bool quiet = false;               ///< no progress lines
+    /// Continue from the newest valid checkpoint in DIR/checkpoints: finished stages are
+    /// skipped, an unfinished settle or simulate stage continues where it was.
+    bool resume = false;
 };
 
 /// Runs the stages of a case in order (settle, simulate, compress, heat: those present), writing

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace tdem {
@@ -27,10 +28,19 @@ struct SettleResult {
     }
 };
 
+/// Where a settle stage began, so that a resumed stage keeps its clock and check cadence.
+struct SettleStart {
+    double time = 0.0;
+    std::uint64_t step = 0;
+};
+
 /// Runs the DEM until the bed is at rest (mean kinetic energy below the threshold, checked every
 /// check_interval steps after min_time) or the time cap; says which ended it. `on_check` (may be
-/// empty) is called at every check, e.g. to write a frame.
+/// empty) is called at every check after which the stage goes on (a safe point for frames and
+/// checkpoints). `resume`: continue a stage that began at that time and step (from a checkpoint
+/// written at a check); by default it begins now.
 SettleResult settle(DemSolver& solver, const SettleSettings& settings, Progress& progress,
-                    const std::function<void()>& on_check = {});
+                    const std::function<void(const SettleStart&)>& on_check = {},
+                    std::optional<SettleStart> resume = std::nullopt);
 
 } // namespace tdem
