@@ -162,5 +162,38 @@ TEST(CommandLine, BadCaseFileIsAClearErrorAndNonZeroExit) {
     EXPECT_NE(log.str().find("material.density"), std::string::npos) << log.str();
 }
 
+TEST(CommandLine, TooLargeTimeStepStopsWithTheCause) {
+    // dt = 5 Rayleigh times: the first contacts are unstable. The run must stop with the cause
+    // (the health check names the particle and the dt against t_R), not write a NaN bed.
+    const fs::path dir = fs::temp_directory_path() / ("tdem-big-dt-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    std::ofstream(dir / "case.toml") << R"([material]
+youngs_modulus = 5.0e8
+[container]
+radius = 0.01
+height = 0.1
+[particles]
+count = 150
+[simulation]
+dt = 1.2e-4
+[settle]
+max_time = 0.5
+[output]
+dir = "out"
+)";
+    const std::string command = "cd '" + dir.string() + "' && '" TDEM_BINARY
+                                "' run case.toml -q -j 1 > log.txt 2>&1";
+    const int status = std::system(command.c_str());
+    std::stringstream log;
+    log << std::ifstream(dir / "log.txt").rdbuf();
+    const bool wrote_bed = fs::exists(dir / "out/settle/state.csv");
+    fs::remove_all(dir);
+    EXPECT_NE(status, 0);
+    EXPECT_NE(log.str().find("health check"), std::string::npos) << log.str();
+    EXPECT_NE(log.str().find("t_R"), std::string::npos) << log.str();
+    EXPECT_NE(log.str().find("dt_fraction"), std::string::npos) << log.str();
+    EXPECT_FALSE(wrote_bed);
+}
+
 } // namespace
 } // namespace tdem
