@@ -471,6 +471,10 @@ void readHeat(Section& s, HeatConfig& c) {
     long long bins = c.bins;
     s.read("bins", bins, 1, 1000000);
     c.bins = static_cast<int>(bins);
+    s.read("particle_heat_source", c.particle_heat_source);
+    s.check("particle_heat_source",
+            std::isfinite(c.particle_heat_source) && c.particle_heat_source >= 0.0,
+            rangeMessage("a heat flow >= 0 [W]", c.particle_heat_source));
     s.read("probe_interval", c.probe_interval);
     s.check("probe_interval", c.probe_interval > 0.0,
             rangeMessage("an interval > 0 [s]", c.probe_interval));

@@ -154,6 +154,7 @@ std::string toToml(const CaseConfig& c) {
         w.array("profile_times", h.profile_times);
         w.integer("bins", h.bins);
         w.number("probe_interval", h.probe_interval);
+        w.number("particle_heat_source", h.particle_heat_source);
     }
     w.section("output");
     w.string("dir", c.output.dir.string());

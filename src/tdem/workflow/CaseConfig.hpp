@@ -143,6 +143,8 @@ struct HeatConfig {
     std::vector<double> profile_times{10.0, 50.0, 200.0, 1000.0};
     int bins = 20;               ///< height bins between bottom wall and plate, >= 1
     double probe_interval = 1.0; ///< simulated time between probe.csv rows [s]
+    /// Heat released inside every particle [W] (e.g. a reaction or decay heat), >= 0; 0: none.
+    double particle_heat_source = 0.0;
 };
 
 /// [output]

@@ -4,6 +4,8 @@
 #include "tdem/solver/HeatBalance.hpp"
 #include "tdem/workflow/HeatStage.hpp"
 
+#include <algorithm>
+
 namespace tdem {
 
 CoupledHeat::CoupledHeat(const CaseConfig& config, DemSolver& solver)
@@ -21,6 +23,8 @@ CoupledHeat::CoupledHeat(const CaseConfig& config, DemSolver& solver)
     m_conditions.assign(walls.size(), WallThermalCondition::adiabatic());
     m_conditions[m_bottom] = WallThermalCondition::fixed(config.heat->bottom_temperature);
     m_conditions[m_plate] = WallThermalCondition::fixed(config.heat->top_temperature);
+    std::fill(m_particles.heat_source.begin(), m_particles.heat_source.end(),
+              config.heat->particle_heat_source);
     m_stored_start = storedHeat(m_particles);
     m_books.addRow({solver.time(), m_stored_start, 0.0, 0.0, 0.0});
 }
@@ -51,6 +55,7 @@ Json CoupledHeat::summary() const {
     s["heat_flow_top"] = b.wall_heat_flow.empty() ? 0.0 : b.wall_heat_flow[m_plate];
     s["stored_heat_change"] = storedHeat(m_particles) - m_stored_start;
     s["wall_heat_in"] = b.wallHeatIn();
+    s["source_heat_in"] = b.source_heat_in;
     return s;
 }
 

@@ -67,6 +67,7 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
                                           config.wall_material.value_or(config.material)};
     bed.setDerived(materials);
     std::fill(bed.temperature.begin(), bed.temperature.end(), heat.initial_temperature);
+    std::fill(bed.heat_source.begin(), bed.heat_source.end(), heat.particle_heat_source);
 
     const Walls walls = cylinderContainer(config.container.radius, plate_z, 1);
     PairContacts pairs;
@@ -207,6 +208,7 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
         summary["heat_flow_top"] = balance.wall_heat_flow[top];
         summary["stored_heat_change"] = storedHeat(bed) - stored_start;
         summary["wall_heat_in"] = balance.wallHeatIn();
+        summary["source_heat_in"] = balance.source_heat_in;
     }
     summary["probe_steady_temperature"] = probe_steady;
     summary["wall_time_s"] =

@@ -357,9 +357,9 @@ TEST(CaseFile, DocsListEveryKeyOfEverySection) {
         }
         EXPECT_EQ(rows, caseFileKeys(section).size()) << section << " documents other keys";
     }
-    // SPEC's 10 [heat] keys plus 6 documented extras (every_n_steps, scheme, lambda, beta,
-    // bins, probe_interval).
-    EXPECT_EQ(caseFileKeys("heat").size(), 16u);
+    // SPEC's 10 [heat] keys plus 7 documented extras (every_n_steps, scheme, lambda, beta,
+    // bins, probe_interval, particle_heat_source).
+    EXPECT_EQ(caseFileKeys("heat").size(), 17u);
     EXPECT_TRUE(caseFileKeys("no-such-section").empty());
 }
 
