@@ -218,7 +218,10 @@ def fit_power_law(p, y):
 
 
 def plot_study(columns, folder):
-    (pressure,) = need(columns, "pressure_bar")
+    # A scaled bed (tdem reproduce --scale small) also lists the paper's pressure at the same
+    # p/E*: plot and fit against that, as report.md does.
+    paper_scale = "paper_pressure_bar" in columns
+    (pressure,) = need(columns, "paper_pressure_bar" if paper_scale else "pressure_bar")
     plotted = False
     for name, symbol, unit in (("gamma", "gamma", "[-]"), ("tau", "tau", "[s]")):
         if name not in columns:
@@ -233,7 +236,8 @@ def plot_study(columns, folder):
             a, b, c = fit_power_law(pressure[ok], y[ok])
             grid = np.geomspace(pressure[ok].min(), pressure[ok].max(), 200)
             ax.plot(grid, a * grid**b + c, "r-", label="%s = %.4g p^%.4g %+.4g" % (symbol, a, b, c))
-        ax.set_xlabel("pressure p [bar]")
+        ax.set_xlabel("paper-equivalent pressure p [bar] (same p/E*)" if paper_scale
+                      else "pressure p [bar]")
         ax.set_ylabel("%s %s" % (symbol, unit))
         ax.legend(fontsize="small")
         save(fig, os.path.join(folder, "study_%s.png" % name))
