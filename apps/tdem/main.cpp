@@ -5,10 +5,9 @@
 #include "tdem/workflow/Reproduce.hpp"
 
 #include <CLI/CLI.hpp>
-#include <fmt/core.h>
-
 #include <cstdio>
 #include <exception>
+#include <fmt/core.h>
 #include <string>
 
 int main(int argc, char** argv) {
@@ -52,11 +51,7 @@ int main(int argc, char** argv) {
     }
     try {
         if (*check) {
-            if (*reproduce) {
-            tdem::reproduceStudy(scale, options);
-            return 0;
-        }
-        const tdem::CaseConfig config = tdem::loadCaseFile(case_file);
+            const tdem::CaseConfig config = tdem::loadCaseFile(case_file);
             fmt::print("{}", tdem::describeCase(config));
             fmt::print("{}: valid\n", case_file);
             return 0;
@@ -65,8 +60,7 @@ int main(int argc, char** argv) {
             tdem::reproduceStudy(scale, options);
             return 0;
         }
-        const tdem::CaseConfig config =
-            *run ? tdem::loadCaseFile(case_file) : tdem::defaultCase();
+        const tdem::CaseConfig config = *run ? tdem::loadCaseFile(case_file) : tdem::defaultCase();
         tdem::runCase(config, options);
         return 0;
     } catch (const tdem::Error& e) {
