@@ -1,9 +1,10 @@
 // DEM kernels on the paper's dense bed (7500 glass spheres, R = 2 mm, Rc = 30.5 mm, E = 5e10):
 // neighbour-list build and the full DEM step, on 1 and 2 OpenMP threads. Run from the build
-// folder: the bed is made once (seconds) and cached as ./bench-bed-7500.csv.
-#include "BenchBed.hpp"
+// folder: the bed is made once (seconds) and cached as ./tdem-bench-bed-7500.csv, the file
+// `tdem bench` makes and reads too.
 #include "tdem/neighbor/NeighborList.hpp"
 #include "tdem/solver/DemSolver.hpp"
+#include "tdem/workflow/DenseBed.hpp"
 
 #include <algorithm>
 #include <array>
@@ -13,16 +14,19 @@
 #include <fmt/format.h>
 #include <numeric>
 #include <omp.h>
+#include <string>
 #include <vector>
 
-namespace tdem::bench {
+namespace tdem {
 namespace {
 
-const Bed& denseBed() {
-    static const Bed bed = [] {
-        const BedSpec spec;
-        Bed made = loadOrMakeDenseBed(spec, fmt::format("bench-bed-{}.csv", spec.count));
-        const BedStats& s = made.stats;
+const DenseBed& denseBed() {
+    static const DenseBed bed = [] {
+        const DenseBedSpec spec;
+        DenseBed made = loadOrMakeDenseBed(
+            spec, fmt::format("tdem-bench-bed-{}.csv", spec.count),
+            [](const std::string& line) { std::fprintf(stderr, "  %s\n", line.c_str()); });
+        const DenseBedStats& s = made.stats;
         std::fprintf(stderr,
                      "dense bed: %zu spheres, height %.4f m, bulk solid fraction %.4f, "
                      "contacts/particle %.3f (+%.3f wall), KE/particle %.2e J; made in %llu "
@@ -38,9 +42,9 @@ const Bed& denseBed() {
 /// The same bed with particles renumbered in cell order (cells of one diameter, x fastest, then
 /// y, then z), so that neighbours are mostly close in memory. The engine does not sort; this
 /// measures what sorting would give (the made bed is numbered in random insertion order).
-const Bed& sortedDenseBed() {
-    static const Bed bed = [] {
-        Bed sorted = denseBed();
+const DenseBed& sortedDenseBed() {
+    static const DenseBed bed = [] {
+        DenseBed sorted = denseBed();
         Particles& p = sorted.particles;
         const double cell = 2.0 * p.radius.front();
         auto key = [&](std::uint32_t i) {
@@ -65,7 +69,7 @@ double perParticle(std::size_t count, const Particles& p) {
 
 void neighborBuild(benchmark::State& state) {
     omp_set_num_threads(static_cast<int>(state.range(0)));
-    const Bed& bed = denseBed();
+    const DenseBed& bed = denseBed();
     const double skin = 0.2 * bed.particles.radius.front(); // the solver's default
     NeighborList list;
     list.build(bed.particles, bed.walls, skin);
@@ -82,7 +86,7 @@ void neighborBuild(benchmark::State& state) {
 
 void demStep(benchmark::State& state, bool sorted) {
     omp_set_num_threads(static_cast<int>(state.range(0)));
-    const Bed& bed = sorted ? sortedDenseBed() : denseBed();
+    const DenseBed& bed = sorted ? sortedDenseBed() : denseBed();
     Particles p = bed.particles;
     Walls walls = bed.walls;
     DemSettings settings;
@@ -127,4 +131,4 @@ BENCHMARK_CAPTURE(demStep, cell_sorted, true)
     ->Unit(benchmark::kMillisecond);
 
 } // namespace
-} // namespace tdem::bench
+} // namespace tdem

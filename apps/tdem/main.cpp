@@ -1,6 +1,7 @@
 // The command line: parse arguments, load the case, hand it to the pipeline. No physics here.
 #include "tdem/core/Error.hpp"
 #include "tdem/io/CaseFile.hpp"
+#include "tdem/workflow/Benchmark.hpp"
 #include "tdem/workflow/Pipeline.hpp"
 #include "tdem/workflow/Reproduce.hpp"
 
@@ -43,12 +44,31 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"small", "paper"}));
     add_run_options(reproduce);
 
+    tdem::BenchmarkOptions bench_options;
+    CLI::App* bench = app.add_subcommand(
+        "bench", "DEM steps per second on the paper's dense bed, per size and thread count");
+    bench->add_option("--particles", bench_options.particles, "bed sizes (default 7500)")
+        ->check(CLI::PositiveNumber);
+    bench->add_option("--threads", bench_options.threads, "e.g. 1,2 (default: 1 and all)")
+        ->delimiter(',')
+        ->check(CLI::PositiveNumber);
+    bench->add_option("--steps", bench_options.steps, "DEM steps per run (default 2000)")
+        ->check(CLI::PositiveNumber);
+    bench->add_option("--repeats", bench_options.repeats, "runs per rate, median (default 3)")
+        ->check(CLI::PositiveNumber);
+    bench->add_option("--bed", bench_options.bed_file,
+                      "bed cache, {N} = particle count (default tdem-bench-bed-{N}.csv)");
+    bench->add_flag("--heat", bench_options.heat, "couple an explicit heat step every step");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e);
     }
     try {
+        if (*bench) {
+            return tdem::benchmarkCommand(bench_options);
+        }
         if (*check) {
             if (*reproduce) {
             tdem::reproduceStudy(scale, options);

@@ -168,3 +168,25 @@ void NeighborList::buildWalls(const Particles& particles, const Walls& walls_in)
 }
 
 } // namespace tdem
+
+namespace tdem {
+
+namespace {
+template <class T> std::size_t heapBytes(const std::vector<T>& v) noexcept {
+    return v.capacity() * sizeof(T);
+}
+} // namespace
+
+std::size_t NeighborList::memoryBytes() const noexcept {
+    std::size_t bytes = heapBytes(row_start) + heapBytes(neighbor) + heapBytes(history) +
+                        heapBytes(incoming_start) + heapBytes(incoming_entry) + heapBytes(walls) +
+                        heapBytes(m_reference_positions) + heapBytes(m_reference_wall_points) +
+                        heapBytes(m_old_row_start) + heapBytes(m_old_neighbor) +
+                        heapBytes(m_old_history);
+    for (const WallEntries& w : walls) {
+        bytes += heapBytes(w.particle) + heapBytes(w.history);
+    }
+    return bytes;
+}
+
+} // namespace tdem

@@ -84,6 +84,11 @@ private:
     std::vector<std::uint32_t> m_old_row_start;
     std::vector<std::uint32_t> m_old_neighbor;
     std::vector<TangentialHistory> m_old_history;
+
+public:
+    /// Heap bytes the list holds (capacity of its arrays, the cell grid's scratch excepted), for
+    /// memory-per-particle reports.
+    std::size_t memoryBytes() const noexcept;
 };
 
 } // namespace tdem

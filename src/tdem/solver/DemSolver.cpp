@@ -268,3 +268,13 @@ double DemSolver::maxRelativeOverlap() const {
 }
 
 } // namespace tdem
+
+namespace tdem {
+
+std::size_t DemSolver::memoryBytes() const noexcept {
+    const auto bytes = [](const std::vector<Vec3>& v) { return v.capacity() * sizeof(Vec3); };
+    return bytes(m_entry_force) + bytes(m_entry_torque_axis) + bytes(m_wall_entry_force) +
+           m_neighbors.memoryBytes();
+}
+
+} // namespace tdem

@@ -106,6 +106,11 @@ private:
     std::vector<Vec3> m_entry_force;
     std::vector<Vec3> m_entry_torque_axis;
     std::vector<Vec3> m_wall_entry_force; ///< scratch for one wall's entries
+
+public:
+    /// Heap bytes of the solver's per-entry arrays and its neighbour list (not the particles),
+    /// for memory-per-particle reports.
+    std::size_t memoryBytes() const noexcept;
 };
 
 } // namespace tdem

@@ -1,0 +1,53 @@
+#!/bin/sh
+# tdem against LIGGGHTS and LAMMPS (Debian packages: apt-get install -y liggghts lammps) on the
+# same bed, dt and number of steps, Hertz with tangential history, one thread each.
+# usage: bench/peers/run.sh [TDEM_BINARY] [PARTICLES] [STEPS]
+# Work files go to ${WORK:-./tdem-peers}; the bed is cached there between runs.
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+tdem=${1:-build/release/tdem}
+particles=${2:-7500}
+steps=${3:-2000}
+work=${WORK:-./tdem-peers}
+mkdir -p "$work"
+bed="$work/tdem-bench-bed-$particles.csv"
+
+# tdem first: it makes (or reads) the bed and says the dt it uses.
+"$tdem" bench --particles "$particles" --threads 1 --steps "$steps" --bed "$bed" \
+    | tee "$work/tdem.log"
+dt=$(sed -n 's/^dt = \([^ ]*\) s.*/\1/p' "$work/tdem.log")
+tdem_rate=$(awk -v n="$particles" '$1 == n && $2 == 1 { print $3 }' "$work/tdem.log")
+/usr/bin/python3 "$here/bed_to_lammps.py" "$bed" "$work/bed.data"
+# tdem's default skin: 0.1 of the smallest diameter.
+skin=$(/usr/bin/python3 -c "import csv,sys
+rows=[l for l in open(sys.argv[1]) if l.strip() and not l.startswith('#')]
+print(0.2*min(float(r['radius']) for r in csv.DictReader(rows)))" "$bed")
+
+# Loop time of T on P procs for S steps with A atoms[, finish time ...] -> A S / T.
+rate() {
+    awk '/^Loop time of/ {
+        for (i = 1; i < NF; i++) { if ($i == "for") s = $(i + 1); if ($i == "with") a = $(i + 1) }
+        printf "%.4e\n", a * s / $4
+    }' "$1" | tail -n 1
+}
+peer() { # name binary input
+    if ! command -v "$2" >/dev/null 2>&1; then
+        echo "$1: $2 not installed" >&2
+        echo "n/a"
+        return
+    fi
+    if ! (cd "$work" && OMP_NUM_THREADS=1 "$2" -in "$here/$3" -log "$1.log" -screen none \
+              -var data bed.data -var dt "$dt" -var steps "$steps" -var skin "$skin"); then
+        echo "$1 failed: see $work/$1.log" >&2
+        echo "failed"
+        return
+    fi
+    rate "$work/$1.log"
+}
+liggghts_rate=$(peer liggghts liggghts liggghts.in)
+lammps_rate=$(peer lammps lmp lammps.in)
+
+echo
+echo "$particles particles, $steps steps of dt = $dt s, 1 thread"
+printf '%-10s %18s\n' code particle-steps/s
+printf '%-10s %18s\n' tdem "$tdem_rate" liggghts "$liggghts_rate" lammps "$lammps_rate"

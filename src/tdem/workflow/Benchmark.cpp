@@ -1,0 +1,223 @@
+#include "tdem/workflow/Benchmark.hpp"
+
+#include "tdem/analysis/ContactStatistics.hpp"
+#include "tdem/core/Error.hpp"
+#include "tdem/solver/DemSolver.hpp"
+#include "tdem/solver/HeatSolver.hpp"
+#include "tdem/thermal/ConductanceGraph.hpp"
+#include "tdem/workflow/DenseBed.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <fmt/format.h>
+#include <omp.h>
+#include <optional>
+
+namespace tdem {
+namespace {
+
+std::string bedPath(const std::string& pattern, std::size_t count) {
+    std::string path = pattern;
+    const std::string key = "{N}";
+    for (auto at = path.find(key); at != std::string::npos; at = path.find(key)) {
+        path.replace(at, key.size(), std::to_string(count));
+    }
+    return path;
+}
+
+template <class T>
+std::size_t heapBytes(const std::vector<T>& v) noexcept {
+    return v.capacity() * sizeof(T);
+}
+
+std::size_t particleBytes(const Particles& p) {
+    std::size_t bytes = 0;
+    p.forEachArray([&](const auto& array) { bytes += heapBytes(array); });
+    return bytes;
+}
+
+/// FNV-1a over the bit patterns of all coordinates, in particle order: equal exactly when the
+/// final positions are bit-identical.
+std::uint64_t positionChecksum(const Particles& p) {
+    std::uint64_t hash = 14695981039346656037ull;
+    auto mix = [&](double value) {
+        const auto bits = std::bit_cast<std::uint64_t>(value);
+        for (int byte = 0; byte < 8; ++byte) {
+            hash ^= (bits >> (8 * byte)) & 0xffu;
+            hash *= 1099511628211ull;
+        }
+    };
+    for (const Vec3& x : p.position) {
+        mix(x.x);
+        mix(x.y);
+        mix(x.z);
+    }
+    return hash;
+}
+
+/// The explicit heat step coupled to every DEM step: bottom wall hot, the rest adiabatic, so
+/// heat flows through the contacts that exist at that step.
+class HeatCoupling {
+public:
+    explicit HeatCoupling(DemSolver& solver) : m_solver(solver) {
+        const Walls& walls = solver.walls();
+        m_conditions.assign(walls.size(), WallThermalCondition::adiabatic());
+        if (const auto bottom = walls.find("bottom")) {
+            m_conditions[*bottom] = WallThermalCondition::fixed(373.0);
+        }
+        Particles& p = solver.particles();
+        std::fill(p.temperature.begin(), p.temperature.end(), 293.0);
+    }
+
+    void afterStep() {
+        m_solver.contacts(m_pairs, m_wall_contacts);
+        m_graph.build(m_solver.particles(), m_solver.materials(), m_pairs, m_wall_contacts,
+                      m_conditions, m_heat.settings().conductance);
+        m_heat.step(m_solver.particles(), m_graph, m_solver.dt());
+    }
+
+private:
+    DemSolver& m_solver;
+    std::vector<WallThermalCondition> m_conditions;
+    HeatSolver m_heat;
+    ConductanceGraph m_graph;
+    PairContacts m_pairs;
+    WallContacts m_wall_contacts;
+};
+
+struct Repeat {
+    double seconds = 0.0;
+    std::uint64_t checksum = 0;
+    double contacts_per_particle = 0.0;
+    std::size_t rebuilds = 0;
+    std::size_t bytes = 0;
+};
+
+Repeat runOnce(const DenseBed& bed, double dt, std::uint64_t steps, bool heat) {
+    Particles p = bed.particles;
+    Walls walls = bed.walls;
+    DemSettings settings;
+    settings.dt = dt;
+    DemSolver solver(p, walls, bed.materials, settings);
+    std::optional<HeatCoupling> coupling;
+    if (heat) {
+        coupling.emplace(solver);
+        solver.setAfterStep([&] { coupling->afterStep(); });
+    }
+    const std::size_t builds_before = solver.neighbors().builds();
+    const auto start = std::chrono::steady_clock::now();
+    solver.run(steps);
+    Repeat r;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.rebuilds = solver.neighbors().builds() - builds_before;
+    r.checksum = positionChecksum(p);
+    PairContacts pairs;
+    WallContacts wall_contacts;
+    solver.contacts(pairs, wall_contacts);
+    r.contacts_per_particle = meanCoordination(p.size(), pairs);
+    r.bytes = particleBytes(p) + solver.memoryBytes();
+    return r;
+}
+
+std::vector<int> threadCounts(const BenchmarkOptions& options) {
+    std::vector<int> threads = options.threads;
+    if (threads.empty()) {
+        threads = {1, omp_get_max_threads()};
+    }
+    std::vector<int> unique;
+    for (const int t : threads) {
+        if (t < 1) {
+            throw Error(fmt::format("bench: thread count {} is not positive", t));
+        }
+        if (std::find(unique.begin(), unique.end(), t) == unique.end()) {
+            unique.push_back(t);
+        }
+    }
+    return unique;
+}
+
+} // namespace
+
+std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::FILE* out) {
+    if (options.particles.empty() || options.steps == 0 || options.repeats < 1) {
+        throw Error("bench: needs at least one particle count, one step and one repeat");
+    }
+    if (options.particles.size() > 1 && options.bed_file.find("{N}") == std::string::npos) {
+        throw Error(fmt::format("bench: with several particle counts the bed file '{}' must "
+                                "contain {{N}} (replaced by the count)",
+                                options.bed_file));
+    }
+    const std::vector<int> threads = threadCounts(options);
+    const int threads_before = omp_get_max_threads();
+    std::vector<BenchmarkResult> results;
+    for (const std::size_t count : options.particles) {
+        DenseBedSpec spec;
+        spec.count = count;
+        const std::string path = bedPath(options.bed_file, count);
+        const DenseBed bed = loadOrMakeDenseBed(
+            spec, path, [](const std::string& line) { fmt::print(stderr, "  {}\n", line); });
+        const DenseBedStats& s = bed.stats;
+        const double dt = 0.2 * rayleighTime(bed.particles, bed.materials);
+        fmt::print(out,
+                   "bed {}: {} spheres, height {:.4f} m, bulk solid fraction {:.4f}, "
+                   "contacts/particle {:.3f} (+{:.3f} wall); made in {} steps, {:.1f} s\n"
+                   "dt = {:.6e} s, {} steps, median of {}{}\n",
+                   path, bed.particles.size(), s.height, s.solid_fraction, s.contacts_per_particle,
+                   s.wall_contacts_per_particle, s.steps, s.seconds, dt, options.steps,
+                   options.repeats, options.heat ? ", explicit heat step every step" : "");
+        fmt::print(out, "{:>10} {:>7} {:>16} {:>12} {:>8} {:>10} {:>18}\n", "particles", "threads",
+                   "particle-steps/s", "contacts/p", "rebuilds", "bytes/p", "checksum");
+        std::fflush(out);
+        for (const int t : threads) {
+            omp_set_num_threads(t);
+            std::vector<Repeat> repeats;
+            for (int k = 0; k < options.repeats; ++k) {
+                repeats.push_back(runOnce(bed, dt, options.steps, options.heat));
+            }
+            BenchmarkResult r;
+            r.particles = count;
+            r.threads = t;
+            r.steps = options.steps;
+            r.dt = dt;
+            r.checksum = repeats.front().checksum;
+            r.repeats_agree = std::all_of(repeats.begin(), repeats.end(), [&](const Repeat& x) {
+                return x.checksum == r.checksum;
+            });
+            r.contacts_per_particle = repeats.front().contacts_per_particle;
+            r.rebuilds = repeats.front().rebuilds;
+            r.bytes_per_particle =
+                static_cast<double>(repeats.front().bytes) / static_cast<double>(count);
+            std::vector<double> seconds;
+            for (const Repeat& x : repeats) {
+                seconds.push_back(x.seconds);
+            }
+            std::nth_element(seconds.begin(), seconds.begin() + seconds.size() / 2, seconds.end());
+            r.particle_steps_per_second = static_cast<double>(count) *
+                                          static_cast<double>(options.steps) /
+                                          seconds[seconds.size() / 2];
+            fmt::print(out, "{:>10} {:>7} {:>16.4e} {:>12.3f} {:>8} {:>10.0f} {:>016x}{}\n",
+                       r.particles, r.threads, r.particle_steps_per_second, r.contacts_per_particle,
+                       r.rebuilds, r.bytes_per_particle, r.checksum,
+                       r.repeats_agree ? "" : " (repeats differ)");
+            std::fflush(out);
+            results.push_back(r);
+        }
+    }
+    omp_set_num_threads(threads_before);
+    return results;
+}
+
+int benchmarkCommand(const BenchmarkOptions& options) {
+    const std::vector<BenchmarkResult> results = runBenchmark(options);
+    bool same = true;
+    for (const BenchmarkResult& r : results) {
+        const auto first = std::find_if(results.begin(), results.end(),
+                                        [&](const auto& x) { return x.particles == r.particles; });
+        same = same && r.repeats_agree && r.checksum == first->checksum;
+    }
+    fmt::print("checksums {} across thread counts and repeats\n", same ? "agree" : "DIFFER");
+    return same ? 0 : 3;
+}
+
+} // namespace tdem

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace tdem {
+
+/// `tdem bench`: DEM steps on the paper's dense bed (workflow/DenseBed.hpp) at several sizes and
+/// thread counts.
+struct BenchmarkOptions {
+    std::vector<std::size_t> particles{7500};
+    std::vector<int> threads; ///< empty: 1 and omp_get_max_threads()
+    std::uint64_t steps = 2000;
+    int repeats = 3; ///< the rate reported is the median
+    /// Cache of the bed; "{N}" is replaced by the particle count (required with several sizes).
+    std::string bed_file = "tdem-bench-bed-{N}.csv";
+    /// Couples an explicit heat step every DEM step (conductance network rebuilt from the
+    /// current contacts, bottom wall isothermal, side adiabatic).
+    bool heat = false;
+};
+
+/// One size at one thread count.
+struct BenchmarkResult {
+    std::size_t particles = 0;
+    int threads = 0;
+    std::uint64_t steps = 0;
+    double dt = 0.0;                      ///< [s]
+    double particle_steps_per_second = 0; ///< median over the repeats
+    double contacts_per_particle = 0.0;   ///< 2 pairs / N at the end
+    std::size_t rebuilds = 0;             ///< neighbour-list rebuilds during the timed steps
+    double bytes_per_particle = 0.0;      ///< particle arrays + solver arrays + neighbour list
+    /// FNV-1a hash of the final positions' bits: equal on every thread count and repeat.
+    std::uint64_t checksum = 0;
+    bool repeats_agree = true; ///< every repeat ended with the same checksum
+};
+
+/// Runs the benchmark, printing the bed and one table row per result to `out` as it goes
+/// (progress of bed making to stderr). Throws tdem::Error on bad options.
+std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::FILE* out = stdout);
+
+/// The exit status of `tdem bench`: runs it and returns 0, or 3 when the checksums differ
+/// between thread counts or repeats (results must not depend on them).
+int benchmarkCommand(const BenchmarkOptions& options);
+
+} // namespace tdem
