@@ -17,6 +17,7 @@ bed="$work/tdem-bench-bed-$particles.csv"
     | tee "$work/tdem.log"
 dt=$(sed -n 's/^dt = \([^ ]*\) s.*/\1/p' "$work/tdem.log")
 tdem_rate=$(awk -v n="$particles" '$1 == n && $2 == 1 { print $3 }' "$work/tdem.log")
+tdem_ke=$(awk -v n="$particles" '$1 == n && $2 == 1 { print $7 }' "$work/tdem.log")
 /usr/bin/python3 "$here/bed_to_lammps.py" "$bed" "$work/bed.data"
 # tdem's default skin: 0.1 of the smallest diameter.
 skin=$(/usr/bin/python3 -c "import csv,sys
@@ -30,24 +31,30 @@ rate() {
         printf "%.4e\n", a * s / $4
     }' "$1" | tail -n 1
 }
-peer() { # name binary input
+# The last thermo row (step atoms ke cpu) before the loop summary: translational KE [J].
+kinetic() {
+    awk '$1 ~ /^[0-9]+$/ && NF == 4 { ke = $3 } /^Loop time of/ { print ke }' "$1" | tail -n 1
+}
+peer() { # name binary input -> "rate ke"
     if ! command -v "$2" >/dev/null 2>&1; then
         echo "$1: $2 not installed" >&2
-        echo "n/a"
+        echo "n/a n/a"
         return
     fi
     if ! (cd "$work" && OMP_NUM_THREADS=1 "$2" -in "$here/$3" -log "$1.log" -screen none \
               -var data bed.data -var dt "$dt" -var steps "$steps" -var skin "$skin"); then
         echo "$1 failed: see $work/$1.log" >&2
-        echo "failed"
+        echo "failed n/a"
         return
     fi
-    rate "$work/$1.log"
+    echo "$(rate "$work/$1.log") $(kinetic "$work/$1.log")"
 }
-liggghts_rate=$(peer liggghts liggghts liggghts.in)
-lammps_rate=$(peer lammps lmp lammps.in)
+liggghts=$(peer liggghts liggghts liggghts.in)
+lammps=$(peer lammps lmp lammps.in)
 
 echo
-echo "$particles particles, $steps steps of dt = $dt s, 1 thread"
-printf '%-10s %18s\n' code particle-steps/s
-printf '%-10s %18s\n' tdem "$tdem_rate" liggghts "$liggghts_rate" lammps "$lammps_rate"
+echo "$particles particles, $steps steps of dt = $dt s, 1 thread; KE: translational, at the end"
+printf '%-10s %18s %14s\n' code particle-steps/s "KE [J]"
+printf '%-10s %18s %14s\n' tdem "$tdem_rate" "$tdem_ke"
+# shellcheck disable=SC2086 # word splitting of "rate ke" is meant
+printf '%-10s %18s %14s\n' liggghts $liggghts lammps $lammps

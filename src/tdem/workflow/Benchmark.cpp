@@ -92,6 +92,7 @@ struct Repeat {
     double contacts_per_particle = 0.0;
     std::size_t rebuilds = 0;
     std::size_t bytes = 0;
+    double kinetic_energy = 0.0;
 };
 
 Repeat runOnce(const DenseBed& bed, double dt, std::uint64_t steps, bool heat) {
@@ -117,6 +118,9 @@ Repeat runOnce(const DenseBed& bed, double dt, std::uint64_t steps, bool heat) {
     solver.contacts(pairs, wall_contacts);
     r.contacts_per_particle = meanCoordination(p.size(), pairs);
     r.bytes = particleBytes(p) + solver.memoryBytes();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        r.kinetic_energy += 0.5 * p.mass[i] * norm2(p.velocity[i]);
+    }
     return r;
 }
 
@@ -166,8 +170,9 @@ std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::
                    path, bed.particles.size(), s.height, s.solid_fraction, s.contacts_per_particle,
                    s.wall_contacts_per_particle, s.steps, s.seconds, dt, options.steps,
                    options.repeats, options.heat ? ", explicit heat step every step" : "");
-        fmt::print(out, "{:>10} {:>7} {:>16} {:>12} {:>8} {:>10} {:>18}\n", "particles", "threads",
-                   "particle-steps/s", "contacts/p", "rebuilds", "bytes/p", "checksum");
+        fmt::print(out, "{:>10} {:>7} {:>16} {:>12} {:>8} {:>10} {:>12} {:>18}\n", "particles",
+                   "threads", "particle-steps/s", "contacts/p", "rebuilds", "bytes/p", "KE [J]",
+                   "checksum");
         std::fflush(out);
         for (const int t : threads) {
             omp_set_num_threads(t);
@@ -186,6 +191,7 @@ std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::
             });
             r.contacts_per_particle = repeats.front().contacts_per_particle;
             r.rebuilds = repeats.front().rebuilds;
+            r.kinetic_energy = repeats.front().kinetic_energy;
             r.bytes_per_particle =
                 static_cast<double>(repeats.front().bytes) / static_cast<double>(count);
             std::vector<double> seconds;
@@ -196,9 +202,10 @@ std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::
             r.particle_steps_per_second = static_cast<double>(count) *
                                           static_cast<double>(options.steps) /
                                           seconds[seconds.size() / 2];
-            fmt::print(out, "{:>10} {:>7} {:>16.4e} {:>12.3f} {:>8} {:>10.0f} {:>016x}{}\n",
+            fmt::print(out,
+                       "{:>10} {:>7} {:>16.4e} {:>12.3f} {:>8} {:>10.0f} {:>12.4e} {:>016x}{}\n",
                        r.particles, r.threads, r.particle_steps_per_second, r.contacts_per_particle,
-                       r.rebuilds, r.bytes_per_particle, r.checksum,
+                       r.rebuilds, r.bytes_per_particle, r.kinetic_energy, r.checksum,
                        r.repeats_agree ? "" : " (repeats differ)");
             std::fflush(out);
             results.push_back(r);

@@ -32,6 +32,9 @@ struct BenchmarkResult {
     double contacts_per_particle = 0.0;   ///< 2 pairs / N at the end
     std::size_t rebuilds = 0;             ///< neighbour-list rebuilds during the timed steps
     double bytes_per_particle = 0.0;      ///< particle arrays + solver arrays + neighbour list
+    /// Translational kinetic energy sum m v^2 / 2 at the end [J] (what LIGGGHTS and LAMMPS print
+    /// as ke), to check that peers run the same physics.
+    double kinetic_energy = 0.0;
     /// FNV-1a hash of the final positions' bits: equal on every thread count and repeat.
     std::uint64_t checksum = 0;
     bool repeats_agree = true; ///< every repeat ended with the same checksum

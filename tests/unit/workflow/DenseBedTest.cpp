@@ -127,7 +127,7 @@ std::uint64_t fnv1a(const Particles& p) {
 TEST(Benchmark, ReportsWhatAnIndependentRunOfTheSameStepsGives) {
     test::TempDir dir("bench");
     BenchmarkOptions options;
-    options.particles = {40};
+    options.particles = {20};
     options.threads = {1, 2};
     options.steps = 300;
     options.repeats = 2;
@@ -138,8 +138,8 @@ TEST(Benchmark, ReportsWhatAnIndependentRunOfTheSameStepsGives) {
     ASSERT_EQ(results.size(), 2u);
 
     DenseBedSpec spec;
-    spec.count = 40;
-    const DenseBed bed = loadOrMakeDenseBed(spec, dir / "bed-40.csv");
+    spec.count = 20;
+    const DenseBed bed = loadOrMakeDenseBed(spec, dir / "bed-20.csv");
     Particles p = bed.particles;
     Walls walls = bed.walls;
     DemSettings settings;
@@ -151,7 +151,13 @@ TEST(Benchmark, ReportsWhatAnIndependentRunOfTheSameStepsGives) {
     std::size_t least_bytes = 0;
     p.forEachArray([&](const auto& a) { least_bytes += a.size() * sizeof(a.front()); });
     least_bytes += solver.neighbors().pairEntries() * (2 * sizeof(Vec3) + sizeof(std::uint32_t));
+    double kinetic = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const Vec3& v = p.velocity[i];
+        kinetic += 0.5 * p.mass[i] * (v.x * v.x + v.y * v.y + v.z * v.z);
+    }
     for (const BenchmarkResult& r : results) {
+        EXPECT_DOUBLE_EQ(r.kinetic_energy, kinetic);
         EXPECT_EQ(r.checksum, fnv1a(p));
         EXPECT_TRUE(r.repeats_agree);
         EXPECT_DOUBLE_EQ(r.dt, settings.dt);
