@@ -156,7 +156,7 @@ std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::
     const int threads_before = omp_get_max_threads();
     std::vector<BenchmarkResult> results;
     for (const std::size_t count : options.particles) {
-        DenseBedSpec spec;
+        DenseBedSpec spec = options.bed_spec;
         spec.count = count;
         const std::string path = bedPath(options.bed_file, count);
         const DenseBed bed = loadOrMakeDenseBed(

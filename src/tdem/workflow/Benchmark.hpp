@@ -1,5 +1,7 @@
 #pragma once
 
+#include "tdem/workflow/DenseBed.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -20,6 +22,8 @@ struct BenchmarkOptions {
     /// Couples an explicit heat step every DEM step (conductance network rebuilt from the
     /// current contacts, bottom wall isothermal, side adiabatic).
     bool heat = false;
+    /// The bed to make (default: the paper's); its count is replaced by each of `particles`.
+    DenseBedSpec bed_spec;
 };
 
 /// One size at one thread count.

@@ -128,6 +128,8 @@ TEST(Benchmark, ReportsWhatAnIndependentRunOfTheSameStepsGives) {
     test::TempDir dir("bench");
     BenchmarkOptions options;
     options.particles = {20};
+    // A column three radii wide: the spheres stack, so there are pair contacts to count.
+    options.bed_spec.container_radius = 0.006;
     options.threads = {1, 2};
     options.steps = 300;
     options.repeats = 2;
@@ -137,7 +139,7 @@ TEST(Benchmark, ReportsWhatAnIndependentRunOfTheSameStepsGives) {
     std::fclose(sink);
     ASSERT_EQ(results.size(), 2u);
 
-    DenseBedSpec spec;
+    DenseBedSpec spec = options.bed_spec;
     spec.count = 20;
     const DenseBed bed = loadOrMakeDenseBed(spec, dir / "bed-20.csv");
     Particles p = bed.particles;
@@ -162,6 +164,7 @@ TEST(Benchmark, ReportsWhatAnIndependentRunOfTheSameStepsGives) {
         EXPECT_TRUE(r.repeats_agree);
         EXPECT_DOUBLE_EQ(r.dt, settings.dt);
         EXPECT_DOUBLE_EQ(r.contacts_per_particle, 2.0 * static_cast<double>(touchingPairs(p)) / n);
+        EXPECT_GT(r.contacts_per_particle, 1.0); // a stacked column, so the check has teeth
         EXPECT_EQ(r.rebuilds, solver.neighbors().builds() - builds_before);
         EXPECT_GE(r.bytes_per_particle * n, static_cast<double>(least_bytes));
     }
