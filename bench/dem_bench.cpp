@@ -5,13 +5,10 @@
 #include "tdem/neighbor/NeighborList.hpp"
 #include "tdem/solver/DemSolver.hpp"
 
-#include <algorithm>
-#include <array>
 #include <benchmark/benchmark.h>
 #include <cmath>
 #include <cstdio>
 #include <fmt/format.h>
-#include <numeric>
 #include <omp.h>
 #include <vector>
 
@@ -31,30 +28,6 @@ const Bed& denseBed() {
                      s.wall_contacts_per_particle, s.kinetic_energy,
                      static_cast<unsigned long long>(s.steps), s.seconds);
         return made;
-    }();
-    return bed;
-}
-
-/// The same bed with particles renumbered in cell order (cells of one diameter, x fastest, then
-/// y, then z), so that neighbours are mostly close in memory. The engine does not sort; this
-/// measures what sorting would give (the made bed is numbered in random insertion order).
-const Bed& sortedDenseBed() {
-    static const Bed bed = [] {
-        Bed sorted = denseBed();
-        Particles& p = sorted.particles;
-        const double cell = 2.0 * p.radius.front();
-        auto key = [&](std::uint32_t i) {
-            const Vec3& x = p.position[i];
-            return std::array<long, 3>{std::lround(std::floor(x.z / cell)),
-                                       std::lround(std::floor(x.y / cell)),
-                                       std::lround(std::floor(x.x / cell))};
-        };
-        std::vector<std::uint32_t> order(p.size());
-        std::iota(order.begin(), order.end(), 0u);
-        std::stable_sort(order.begin(), order.end(),
-                         [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
-        p.permute(order);
-        return sorted;
     }();
     return bed;
 }
@@ -80,13 +53,18 @@ void neighborBuild(benchmark::State& state) {
     state.counters["entries_per_particle"] = perParticle(list.pairEntries(), bed.particles);
 }
 
+/// `sorted`: the engine's default (particles renumbered along a Morton curve at the first build);
+/// otherwise sort_interval = 0 keeps the made bed's random insertion order.
 void demStep(benchmark::State& state, bool sorted) {
     omp_set_num_threads(static_cast<int>(state.range(0)));
-    const Bed& bed = sorted ? sortedDenseBed() : denseBed();
+    const Bed& bed = denseBed();
     Particles p = bed.particles;
     Walls walls = bed.walls;
     DemSettings settings;
     settings.dt = 0.2 * rayleighTime(p, bed.materials);
+    if (!sorted) {
+        settings.sort_interval = 0;
+    }
     DemSolver solver(p, walls, bed.materials, settings);
     solver.run(20); // history and caches warm
     const std::size_t builds_before = solver.neighbors().builds();
@@ -104,6 +82,30 @@ void demStep(benchmark::State& state, bool sorted) {
     state.counters["rebuilds"] = static_cast<double>(solver.neighbors().builds() - builds_before);
 }
 
+/// One DemSolver::sortParticles() of the made (random-order) bed: Morton keys, sort, the
+/// particles' and the neighbour list's permutation. What sorting adds to a rebuild.
+void sortParticles(benchmark::State& state) {
+    omp_set_num_threads(1);
+    const Bed& bed = denseBed();
+    DemSettings settings;
+    settings.dt = 0.2 * rayleighTime(bed.particles, bed.materials);
+    settings.sort_interval = 0;
+    for (auto _ : state) {
+        state.PauseTiming();
+        Particles p = bed.particles;
+        Walls walls = bed.walls;
+        DemSolver solver(p, walls, bed.materials, settings);
+        state.ResumeTiming();
+        solver.sortParticles();
+        benchmark::DoNotOptimize(p.position.data());
+    }
+}
+
+BENCHMARK(sortParticles)
+    ->Name("DEM/SortParticles")
+    ->Iterations(20)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(neighborBuild)
     ->Name("DEM/NeighborListBuild")
     ->ArgName("threads")
@@ -111,15 +113,15 @@ BENCHMARK(neighborBuild)
     ->Arg(2)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(demStep, as_made, false)
+BENCHMARK_CAPTURE(demStep, sorted, true)
     ->Name("DEM/Step")
     ->ArgName("threads")
     ->Arg(1)
     ->Arg(2)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(demStep, cell_sorted, true)
-    ->Name("DEM/StepCellSorted")
+BENCHMARK_CAPTURE(demStep, unsorted, false)
+    ->Name("DEM/StepUnsorted")
     ->ArgName("threads")
     ->Arg(1)
     ->Arg(2)

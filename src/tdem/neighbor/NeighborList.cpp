@@ -125,6 +125,81 @@ void NeighborList::buildPairs(const Particles& particles) {
     }
 }
 
+void NeighborList::permute(std::span<const std::uint32_t> order) {
+    const std::size_t n = order.size();
+    std::vector<std::uint32_t> new_index(n);
+    for (std::uint32_t k = 0; k < n; ++k) {
+        new_index[order[k]] = k;
+    }
+    if (row_start.size() == n + 1) {
+        // Each old entry (i, j > i) goes to row min(i', j') of the new labels.
+        std::vector<std::uint32_t> start(n + 1, 0);
+        for (std::uint32_t i = 0; i < n; ++i) {
+            for (std::uint32_t e = row_start[i]; e < row_start[i + 1]; ++e) {
+                ++start[std::min(new_index[i], new_index[neighbor[e]]) + 1];
+            }
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            start[i + 1] += start[i];
+        }
+        std::vector<std::uint32_t> new_neighbor(neighbor.size());
+        std::vector<TangentialHistory> new_history(history.size());
+        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        for (std::uint32_t i = 0; i < n; ++i) {
+            for (std::uint32_t e = row_start[i]; e < row_start[i + 1]; ++e) {
+                const std::uint32_t a = new_index[i];
+                const std::uint32_t b = new_index[neighbor[e]];
+                TangentialHistory h = history[e];
+                if (b < a) {
+                    h.spring_force = -h.spring_force;
+                }
+                const std::uint32_t k = fill[std::min(a, b)]++;
+                new_neighbor[k] = std::max(a, b);
+                new_history[k] = h;
+            }
+        }
+        // Rows hold a dozen entries at most: insertion sort by neighbour, history alongside.
+        for (std::size_t r = 0; r < n; ++r) {
+            for (std::uint32_t e = start[r] + 1; e < start[r + 1]; ++e) {
+                for (std::uint32_t k = e; k > start[r] && new_neighbor[k - 1] > new_neighbor[k];
+                     --k) {
+                    std::swap(new_neighbor[k - 1], new_neighbor[k]);
+                    std::swap(new_history[k - 1], new_history[k]);
+                }
+            }
+        }
+        row_start.swap(start);
+        neighbor.swap(new_neighbor);
+        history.swap(new_history);
+        buildIncoming(n);
+    }
+    for (WallEntries& entries : walls) {
+        const std::size_t count = entries.particle.size();
+        std::vector<std::uint32_t> by_new(count);
+        for (std::uint32_t k = 0; k < count; ++k) {
+            by_new[k] = k;
+        }
+        std::sort(by_new.begin(), by_new.end(), [&](std::uint32_t a, std::uint32_t b) {
+            return new_index[entries.particle[a]] < new_index[entries.particle[b]];
+        });
+        WallEntries sorted;
+        sorted.particle.reserve(count);
+        sorted.history.reserve(count);
+        for (const std::uint32_t k : by_new) {
+            sorted.particle.push_back(new_index[entries.particle[k]]);
+            sorted.history.push_back(entries.history[k]);
+        }
+        entries = std::move(sorted);
+    }
+    if (m_reference_positions.size() == n) {
+        std::vector<Vec3> positions(n);
+        for (std::size_t k = 0; k < n; ++k) {
+            positions[k] = m_reference_positions[order[k]];
+        }
+        m_reference_positions.swap(positions);
+    }
+}
+
 void NeighborList::buildIncoming(std::size_t n) {
     incoming_start.assign(n + 1, 0);
     for (const std::uint32_t j : neighbor) {

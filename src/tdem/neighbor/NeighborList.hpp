@@ -7,6 +7,7 @@
 #include "tdem/neighbor/CellGrid.hpp"
 
 #include <cstdint>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -45,6 +46,12 @@ public:
     bool needsRebuild(double max_displacement, const Walls& walls_in) const noexcept;
     /// Particle positions at the last build.
     const std::vector<Vec3>& referencePositions() const noexcept { return m_reference_positions; }
+
+    /// Relabels the list after the particles were reordered by Particles::permute(order) (new
+    /// index k = old order[k]): rows, histories, wall entries and reference positions follow
+    /// their particles, exactly (no rebuild). A pair whose new indices are reversed moves to the
+    /// other particle's row with its spring force negated (it is the force on the row's particle).
+    void permute(std::span<const std::uint32_t> order);
 
     std::size_t pairEntries() const noexcept { return neighbor.size(); }
     std::size_t builds() const noexcept { return m_builds; }

@@ -40,8 +40,75 @@ DemSolver::DemSolver(Particles& particles, Walls& walls, std::vector<Material> m
 }
 
 void DemSolver::refresh() {
-    m_neighbors.build(m_particles, m_walls, m_settings.skin);
+    rebuildNeighbors();
     computeForces();
+}
+
+void DemSolver::rebuildNeighbors() {
+    const std::size_t interval = m_settings.sort_interval;
+    if (interval > 0 && m_parallel && m_neighbors.builds() % interval == 0) {
+        sortParticles();
+    }
+    m_neighbors.build(m_particles, m_walls, m_settings.skin);
+}
+
+namespace {
+
+/// Spreads the low 21 bits of v so that two zero bits follow each (x of a 3-D Morton code).
+std::uint64_t spreadBits(std::uint64_t v) noexcept {
+    v &= 0x1fffffULL;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+}
+
+} // namespace
+
+void DemSolver::sortParticles() {
+    Particles& p = m_particles;
+    const std::size_t n = p.localCount();
+    if (n < 2 || n != p.size()) {
+        return; // ghosts (none yet) would need their owners' order
+    }
+    // Cells of the neighbour grid's size: a cell and the next along the curve are neighbours'
+    // neighbours, so a row's j and i's incoming entries sit close in memory.
+    Vec3 low = p.position[0];
+    double max_radius = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        low.x = std::min(low.x, p.position[i].x);
+        low.y = std::min(low.y, p.position[i].y);
+        low.z = std::min(low.z, p.position[i].z);
+        max_radius = std::max(max_radius, p.radius[i]);
+    }
+    const double inv_cell = 1.0 / (2.0 * max_radius + m_settings.skin);
+    auto cell = [&](double x, double x0) {
+        const double c = std::floor((x - x0) * inv_cell);
+        // 21 bits per axis: ~2 million cells; farther strays share the last cell (still sorted).
+        return static_cast<std::uint64_t>(std::clamp(c, 0.0, 2097151.0));
+    };
+    // (code, index): ties keep the current order, so the sort is deterministic.
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keys(n);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const Vec3& x = p.position[i];
+        keys[i] = {spreadBits(cell(x.x, low.x)) | spreadBits(cell(x.y, low.y)) << 1 |
+                       spreadBits(cell(x.z, low.z)) << 2,
+                   i};
+    }
+    std::sort(keys.begin(), keys.end());
+    std::vector<std::uint32_t> order(n);
+    bool identity = true;
+    for (std::uint32_t k = 0; k < n; ++k) {
+        order[k] = keys[k].second;
+        identity = identity && order[k] == k;
+    }
+    if (identity) {
+        return;
+    }
+    p.permute(order);
+    m_neighbors.permute(order);
 }
 
 void DemSolver::step() {
@@ -73,7 +140,7 @@ void DemSolver::step() {
     m_time += dt;
     ++m_steps;
     if (!known || m_neighbors.needsRebuild(std::sqrt(max_move2), m_walls)) {
-        m_neighbors.build(m_particles, m_walls, m_settings.skin);
+        rebuildNeighbors();
     }
     computeForces();
     kick(half_dt);
@@ -170,11 +237,11 @@ void DemSolver::computeForces() {
                 continue;
             }
             const double ri = p.radius[i];
-            const ContactKinematics kin{
-                g.normal, g.overlap,
-                contactVelocity(p.velocity[i], g.contact_velocity, p.angular_velocity[i], Vec3{},
-                                ri, 0.0, g.normal),
-                ri, p.mass[i]};
+            const ContactKinematics kin{g.normal, g.overlap,
+                                        contactVelocity(p.velocity[i], g.contact_velocity,
+                                                        p.angular_velocity[i], Vec3{}, ri, 0.0,
+                                                        g.normal),
+                                        ri, p.mass[i]};
             const ContactForce c =
                 hertzMindlin(m_table(p.material[i], wall.material), kin, dt, entries.history[k]);
             p.force[i] += c.force;
@@ -225,8 +292,8 @@ double DemSolver::elasticEnergy() const {
             const double overlap = p.radius[i] + p.radius[j] - norm(p.position[i] - p.position[j]);
             if (overlap > 0.0) {
                 const double r_eff = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
-                energy += contactElasticEnergy(m_table(p.material[i], p.material[j]), overlap, r_eff,
-                                               list.history[e]);
+                energy += contactElasticEnergy(m_table(p.material[i], p.material[j]), overlap,
+                                               r_eff, list.history[e]);
             }
         }
     }

@@ -23,6 +23,13 @@ struct DemSettings {
     /// Loops over fewer particles than this run on one thread: a few hundred spheres are faster
     /// serial than through OpenMP's fork and join (several per step). Results do not depend on it.
     std::size_t parallel_threshold = 2000;
+    /// Renumber the particles along a Morton curve of their cells at every sort_interval-th
+    /// neighbour-list build (the first build included); 0: never. Only beds that run parallel
+    /// (>= parallel_threshold) are sorted: there neighbours far apart in memory make the two
+    /// threads fight over cache lines, while a small bed's arrays fit in cache anyway (and keep
+    /// the indices a caller gave them). The cost, about a tenth of a build, is paid once per
+    /// rebuild at most, so 1 keeps the order fresh for less than 1 % of the run time.
+    std::size_t sort_interval = 1;
 };
 
 /// The Rayleigh time of the smallest, fastest particle: min over particles of t_R(R, material).
@@ -73,7 +80,13 @@ public:
     /// Largest overlap / radius ratio over the current contacts (walls included).
     double maxRelativeOverlap() const;
 
-    /// Recomputes forces for the current state (after particles were changed from outside).
+    /// Renumbers the particles along a Morton (Z-order) curve of their neighbour cells and
+    /// relabels the neighbour list to match: a pure relabelling (the state by `id` is unchanged,
+    /// bit for bit). step() and refresh() call it as sort_interval asks; forces are not touched.
+    void sortParticles();
+
+    /// Recomputes forces for the current state (after particles were changed from outside). May
+    /// renumber the particles (sort_interval); `id` stays the identity.
     void refresh();
 
     /// Called at the end of every step (e.g. coupled heat every n steps); empty: nothing.
@@ -88,6 +101,7 @@ public:
     }
 
 private:
+    void rebuildNeighbors();
     void computeForces();
     void kick(double half_dt) noexcept;
 
