@@ -34,6 +34,10 @@ add_library(tdem::lib ALIAS tdem_lib)
 target_include_directories(tdem_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tdem_lib PUBLIC OpenMP::OpenMP_CXX fmt::fmt Eigen3::Eigen
                                PRIVATE tomlplusplus::tomlplusplus tdem_warnings)
+# No errno from sqrt and friends: the library never reads errno after maths (only after system
+# calls), and without the flag every std::sqrt carries a compare and a call for negative input.
+# Results for finite, in-domain inputs are unchanged (same instruction, same rounding).
+target_compile_options(tdem_lib PRIVATE -fno-math-errno)
 target_compile_definitions(tdem_lib PUBLIC TDEM_VERSION="${PROJECT_VERSION}"
                                            TDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

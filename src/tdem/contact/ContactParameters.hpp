@@ -16,6 +16,21 @@ struct ContactParameters {
     double friction = 0.0;      ///< mu; the smaller of the two materials' [-]
 };
 
+/// What the Hertz-Mindlin kernel multiplies by, derived once per material pair so the pair loop
+/// spends no square root or division on constants.
+struct ContactConstants {
+    double normal_factor = 0.0; ///< 4/3 E*: K_n = normal_factor sqrt(R*) [Pa]
+    double shear_factor = 0.0;  ///< 8 G*: K_t = shear_factor sqrt(R* d) [Pa]
+    double damping_ratio = 0.0; ///< alpha: eta_n = alpha sqrt(m* K_n sqrt(d)) [-]
+    /// alpha sqrt(2/3 shear_factor / normal_factor): eta_t = this sqrt(m* K_n sqrt(d)), the same
+    /// root as eta_n, since K_t / (K_n sqrt(d)) = shear_factor / normal_factor [-]
+    double tangential_damping = 0.0;
+    double friction = 0.0; ///< mu [-]
+
+    ContactConstants() = default;
+    explicit ContactConstants(const ContactParameters& p) noexcept;
+};
+
 /// Restitution e in (0, 1] -> the paper's damping factor alpha (Eq. 29); 0 for e = 1.
 double dampingRatio(double restitution) noexcept;
 
@@ -32,11 +47,16 @@ public:
     const ContactParameters& operator()(std::uint16_t a, std::uint16_t b) const noexcept {
         return m_pairs[static_cast<std::size_t>(a) * m_types + b];
     }
+    /// The same pair's derived constants.
+    const ContactConstants& constants(std::uint16_t a, std::uint16_t b) const noexcept {
+        return m_constants[static_cast<std::size_t>(a) * m_types + b];
+    }
     std::size_t types() const noexcept { return m_types; }
 
 private:
     std::size_t m_types = 0;
     std::vector<ContactParameters> m_pairs;
+    std::vector<ContactConstants> m_constants;
 };
 
 } // namespace tdem

@@ -10,7 +10,7 @@ namespace tdem {
 /// What a contact remembers between steps: the tangential spring force and the overlap at the last
 /// step (to scale the spring when the contact unloads).
 struct TangentialHistory {
-    Vec3 spring_force; ///< [N], in the tangent plane
+    Vec3 spring_force;    ///< [N], in the tangent plane
     double overlap = 0.0; ///< [m]
 };
 
@@ -58,37 +58,46 @@ inline Vec3 contactVelocity(const Vec3& v_i, const Vec3& v_j, const Vec3& w_i, c
     return v_i - v_j - cross(w_i * r_i + w_j * r_j, n);
 }
 
-/// Evaluates the contact and advances its history by dt. Pure apart from `history`.
-inline ContactForce hertzMindlin(const ContactParameters& p, const ContactKinematics& k, double dt,
+/// Evaluates the contact and advances its history by dt, given the pair's constants and
+/// sqrt(R*) (which the caller often has). Pure apart from `history`. Four square roots and one
+/// division in the common case; the result equals the formulas above to round-off.
+inline ContactForce hertzMindlin(const ContactConstants& c, const ContactKinematics& k,
+                                 double sqrt_effective_radius, double dt,
                                  TangentialHistory& history) noexcept {
     const Vec3& n = k.normal;
     const double d = k.overlap;
     const double sqrt_d = std::sqrt(d);
-    const double kn = 4.0 / 3.0 * p.effective_modulus * std::sqrt(k.effective_radius);
+    const double kn = c.normal_factor * sqrt_effective_radius;
     const double vn = dot(k.relative_velocity, n);
-    const double eta_n = p.damping_ratio * std::sqrt(k.effective_mass * kn * sqrt_d);
-    const double fn = std::max(0.0, kn * d * sqrt_d - eta_n * vn);
+    const double damping_root = std::sqrt(k.effective_mass * kn * sqrt_d);
+    const double fn = std::max(0.0, kn * d * sqrt_d - c.damping_ratio * damping_root * vn);
 
     // Keep the spring in the current tangent plane with its length (rigid rotation of the
-    // contact), scale it down if the contact unloads, then add this step's slip.
+    // contact), scale it down by sqrt(d/d_old) if the contact unloads, then add this step's slip.
     Vec3 spring = history.spring_force;
     const double old_length2 = norm2(spring);
     if (old_length2 > 0.0) {
         spring -= n * dot(spring, n);
-        const double new_length2 = norm2(spring);
-        double scale = new_length2 > 0.0 ? std::sqrt(old_length2 / new_length2) : 0.0;
+        double numerator = old_length2;
+        double denominator = norm2(spring);
         if (d < history.overlap) {
-            scale *= std::sqrt(d / history.overlap);
+            numerator *= d;
+            denominator *= history.overlap;
         }
-        spring *= scale;
+        const double scale2 = denominator > 0.0 ? numerator / denominator : 0.0;
+        // The normal turns by ~|w| dt per step, so scale2 - 1 is ~1e-12 while loaded: there
+        // sqrt(1 + x) = 1 + x/2 - x^2/8 + ..., and for |x| < 1e-8 the dropped term is < 2e-17,
+        // below the rounding of the square root itself.
+        const double x = scale2 - 1.0;
+        spring *= std::abs(x) < 1e-8 ? 1.0 + 0.5 * x : std::sqrt(scale2);
     }
     const Vec3 vt = k.relative_velocity - n * vn;
-    const double kt = 8.0 * p.effective_shear_modulus * std::sqrt(k.effective_radius * d);
+    const double kt = c.shear_factor * sqrt_effective_radius * sqrt_d;
     spring -= vt * (kt * dt);
 
-    const double eta_t = p.damping_ratio * std::sqrt(2.0 / 3.0 * k.effective_mass * kt);
+    const double eta_t = c.tangential_damping * damping_root;
     Vec3 ft = spring - vt * eta_t;
-    const double ft_max = p.friction * fn;
+    const double ft_max = c.friction * fn;
     const double ft_length2 = norm2(ft);
     if (ft_length2 > ft_max * ft_max) {
         ft *= ft_max / std::sqrt(ft_length2);
@@ -97,6 +106,12 @@ inline ContactForce hertzMindlin(const ContactParameters& p, const ContactKinema
     history.spring_force = spring;
     history.overlap = d;
     return {n * fn + ft, ft, fn};
+}
+
+/// Evaluates the contact and advances its history by dt. Pure apart from `history`.
+inline ContactForce hertzMindlin(const ContactParameters& p, const ContactKinematics& k, double dt,
+                                 TangentialHistory& history) noexcept {
+    return hertzMindlin(ContactConstants(p), k, std::sqrt(k.effective_radius), dt, history);
 }
 
 /// Elastic energy stored in a contact: 2/5 K_n d^(5/2) + |F_s|^2 / (2 K_t) [J]. For energy checks.

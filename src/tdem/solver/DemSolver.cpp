@@ -173,52 +173,80 @@ void DemSolver::computeForces() {
     m_entry_force.resize(list.pairEntries());
     m_entry_torque_axis.resize(list.pairEntries());
 
+    // Local restrict pointers: the stores to history and entry arrays cannot alias the particle
+    // arrays, so the compiler keeps their data pointers in registers across the loop.
+    const Vec3* __restrict x = p.position.data();
+    const Vec3* __restrict v = p.velocity.data();
+    const Vec3* __restrict spin = p.angular_velocity.data();
+    const double* __restrict radius = p.radius.data();
+    const double* __restrict mass = p.mass.data();
+    const std::uint16_t* __restrict type = p.material.data();
+    const std::uint32_t* __restrict row_start = list.row_start.data();
+    const std::uint32_t* __restrict neighbor = list.neighbor.data();
+    TangentialHistory* __restrict history = list.history.data();
+    Vec3* __restrict entry_force = m_entry_force.data();
+    Vec3* __restrict entry_axis = m_entry_torque_axis.data();
+    const ContactTable& table = m_table;
+
 #pragma omp parallel for schedule(dynamic, 128) if (m_parallel)
     for (std::size_t i = 0; i < n; ++i) {
-        const Vec3 xi = p.position[i];
-        const double ri = p.radius[i];
-        for (std::uint32_t e = list.row_start[i]; e < list.row_start[i + 1]; ++e) {
-            const std::uint32_t j = list.neighbor[e];
-            const Vec3 d = xi - p.position[j];
+        const Vec3 xi = x[i];
+        const Vec3 vi = v[i];
+        const Vec3 wi = spin[i];
+        const double ri = radius[i];
+        const double mi = mass[i];
+        for (std::uint32_t e = row_start[i]; e < row_start[i + 1]; ++e) {
+            const std::uint32_t j = neighbor[e];
+            const Vec3 d = xi - x[j];
             const double distance2 = norm2(d);
-            const double rj = p.radius[j];
+            const double rj = radius[j];
             const double reach = ri + rj;
             if (distance2 >= reach * reach) {
-                list.history[e] = TangentialHistory{};
-                m_entry_force[e] = Vec3{};
-                m_entry_torque_axis[e] = Vec3{};
+                history[e] = TangentialHistory{};
+                entry_force[e] = Vec3{};
+                entry_axis[e] = Vec3{};
                 continue;
             }
             const double distance = std::sqrt(distance2);
-            const Vec3 normal = d / distance;
-            const ContactKinematics k{
-                normal, reach - distance,
-                contactVelocity(p.velocity[i], p.velocity[j], p.angular_velocity[i],
-                                p.angular_velocity[j], ri, rj, normal),
-                ri * rj / reach, p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j])};
-            const ContactForce c =
-                hertzMindlin(m_table(p.material[i], p.material[j]), k, dt, list.history[e]);
-            m_entry_force[e] = c.force;
-            m_entry_torque_axis[e] = cross(normal, c.tangential);
+            // One division for 1/distance, R* = ri rj / reach and m* = mi mj / (mi + mj).
+            const double mj = mass[j];
+            const double mass_sum = mi + mj;
+            const double q = 1.0 / (distance * reach * mass_sum);
+            const Vec3 normal = d * (reach * mass_sum * q);
+            const double r_eff = ri * rj * (distance * mass_sum * q);
+            const ContactKinematics k{normal, reach - distance,
+                                      contactVelocity(vi, v[j], wi, spin[j], ri, rj, normal), r_eff,
+                                      mi * mj * (distance * reach * q)};
+            const ContactForce c = hertzMindlin(table.constants(type[i], type[j]), k,
+                                                std::sqrt(r_eff), dt, history[e]);
+            entry_force[e] = c.force;
+            entry_axis[e] = cross(normal, c.tangential);
         }
     }
 
-    // Gather in a fixed order per particle: own row, then incoming entries, both ascending.
+    // Gather in a fixed order per particle: own row, then incoming entries, both ascending. (A
+    // block: the walls below add to p.force through the vector, not this restrict pointer.)
+    {
+        const std::uint32_t* __restrict incoming_start = list.incoming_start.data();
+        const std::uint32_t* __restrict incoming_entry = list.incoming_entry.data();
+        Vec3* __restrict force_out = p.force.data();
+        Vec3* __restrict torque_out = p.torque.data();
 #pragma omp parallel for schedule(static) if (m_parallel)
-    for (std::size_t i = 0; i < n; ++i) {
-        Vec3 force;
-        Vec3 axis;
-        for (std::uint32_t e = list.row_start[i]; e < list.row_start[i + 1]; ++e) {
-            force += m_entry_force[e];
-            axis += m_entry_torque_axis[e];
+        for (std::size_t i = 0; i < n; ++i) {
+            Vec3 force;
+            Vec3 axis;
+            for (std::uint32_t e = row_start[i]; e < row_start[i + 1]; ++e) {
+                force += entry_force[e];
+                axis += entry_axis[e];
+            }
+            for (std::uint32_t k = incoming_start[i]; k < incoming_start[i + 1]; ++k) {
+                const std::uint32_t e = incoming_entry[k];
+                force -= entry_force[e];
+                axis += entry_axis[e];
+            }
+            force_out[i] = force;
+            torque_out[i] = axis * (-radius[i]);
         }
-        for (std::uint32_t k = list.incoming_start[i]; k < list.incoming_start[i + 1]; ++k) {
-            const std::uint32_t e = list.incoming_entry[k];
-            force -= m_entry_force[e];
-            axis += m_entry_torque_axis[e];
-        }
-        p.force[i] = force;
-        p.torque[i] = axis * (-p.radius[i]);
     }
 
     for (std::size_t w = 0; w < m_walls.size(); ++w) {
@@ -242,8 +270,8 @@ void DemSolver::computeForces() {
                                                         p.angular_velocity[i], Vec3{}, ri, 0.0,
                                                         g.normal),
                                         ri, p.mass[i]};
-            const ContactForce c =
-                hertzMindlin(m_table(p.material[i], wall.material), kin, dt, entries.history[k]);
+            const ContactForce c = hertzMindlin(m_table.constants(p.material[i], wall.material),
+                                                kin, std::sqrt(ri), dt, entries.history[k]);
             p.force[i] += c.force;
             p.torque[i] -= cross(g.normal, c.tangential) * ri;
             m_wall_entry_force[k] = c.force;
