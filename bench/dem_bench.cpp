@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <fmt/format.h>
 #include <omp.h>
+#include <optional>
 #include <vector>
 
 namespace tdem::bench {
@@ -90,14 +91,19 @@ void sortParticles(benchmark::State& state) {
     DemSettings settings;
     settings.dt = 0.2 * rayleighTime(bed.particles, bed.materials);
     settings.sort_interval = 0;
+    // Outside the loop so that the last iteration's solver is freed while the timer is paused.
+    std::optional<Particles> p;
+    std::optional<Walls> walls;
+    std::optional<DemSolver> solver;
     for (auto _ : state) {
         state.PauseTiming();
-        Particles p = bed.particles;
-        Walls walls = bed.walls;
-        DemSolver solver(p, walls, bed.materials, settings);
+        solver.reset();
+        p = bed.particles;
+        walls = bed.walls;
+        solver.emplace(*p, *walls, bed.materials, settings);
         state.ResumeTiming();
-        solver.sortParticles();
-        benchmark::DoNotOptimize(p.position.data());
+        solver->sortParticles();
+        benchmark::DoNotOptimize(p->position.data());
     }
 }
 

@@ -133,7 +133,10 @@ void NeighborList::permute(std::span<const std::uint32_t> order) {
     }
     if (row_start.size() == n + 1) {
         // Each old entry (i, j > i) goes to row min(i', j') of the new labels.
-        std::vector<std::uint32_t> start(n + 1, 0);
+        // The build's scratch arrays take the new rows (no fresh pages: a sort costs a fraction of
+        // a build); build() swaps them back out anyway.
+        std::vector<std::uint32_t>& start = m_old_row_start;
+        start.assign(n + 1, 0);
         for (std::uint32_t i = 0; i < n; ++i) {
             for (std::uint32_t e = row_start[i]; e < row_start[i + 1]; ++e) {
                 ++start[std::min(new_index[i], new_index[neighbor[e]]) + 1];
@@ -142,8 +145,10 @@ void NeighborList::permute(std::span<const std::uint32_t> order) {
         for (std::size_t i = 0; i < n; ++i) {
             start[i + 1] += start[i];
         }
-        std::vector<std::uint32_t> new_neighbor(neighbor.size());
-        std::vector<TangentialHistory> new_history(history.size());
+        std::vector<std::uint32_t>& new_neighbor = m_old_neighbor;
+        std::vector<TangentialHistory>& new_history = m_old_history;
+        new_neighbor.resize(neighbor.size());
+        new_history.resize(history.size());
         std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
         for (std::uint32_t i = 0; i < n; ++i) {
             for (std::uint32_t e = row_start[i]; e < row_start[i + 1]; ++e) {

@@ -27,8 +27,8 @@ struct DemSettings {
     /// neighbour-list build (the first build included); 0: never. Only beds that run parallel
     /// (>= parallel_threshold) are sorted: there neighbours far apart in memory make the two
     /// threads fight over cache lines, while a small bed's arrays fit in cache anyway (and keep
-    /// the indices a caller gave them). The cost, about a tenth of a build, is paid once per
-    /// rebuild at most, so 1 keeps the order fresh for less than 1 % of the run time.
+    /// the indices a caller gave them). A sort costs ~1/5 of a build (1.7 ms for 7500
+    /// spheres) and a list lasts >= ~200 steps, so 1 keeps the order fresh for < 1 % of the time.
     std::size_t sort_interval = 1;
 };
 
