@@ -5,12 +5,15 @@
 #include "tdem/neighbor/NeighborList.hpp"
 #include "tdem/solver/DemSolver.hpp"
 
+#include <algorithm>
 #include <benchmark/benchmark.h>
 #include <cmath>
 #include <cstdio>
 #include <fmt/format.h>
+#include <numeric>
 #include <omp.h>
 #include <optional>
+#include <random>
 #include <vector>
 
 namespace tdem::bench {
@@ -55,7 +58,10 @@ void neighborBuild(benchmark::State& state) {
 }
 
 /// `sorted`: the engine's default (particles renumbered along a Morton curve at the first build);
-/// otherwise sort_interval = 0 keeps the made bed's random insertion order.
+/// otherwise the particles are shuffled (seeded) into a random order, as the bed's random
+/// insertion left them before the engine sorted (the making of the bed now runs the sorting
+/// engine, so the cached file is stored sorted), and sort_interval = 0 keeps that order: the
+/// engine before sorting.
 void demStep(benchmark::State& state, bool sorted) {
     omp_set_num_threads(static_cast<int>(state.range(0)));
     const Bed& bed = denseBed();
@@ -65,6 +71,11 @@ void demStep(benchmark::State& state, bool sorted) {
     settings.dt = 0.2 * rayleighTime(p, bed.materials);
     if (!sorted) {
         settings.sort_interval = 0;
+        std::vector<std::uint32_t> order(p.size());
+        std::iota(order.begin(), order.end(), 0u);
+        std::mt19937_64 rng(2019);
+        std::shuffle(order.begin(), order.end(), rng);
+        p.permute(order);
     }
     DemSolver solver(p, walls, bed.materials, settings);
     solver.run(20); // history and caches warm
@@ -81,6 +92,15 @@ void demStep(benchmark::State& state, bool sorted) {
     state.counters["contacts_per_particle"] = 2.0 * perParticle(pairs.size(), p);
     state.counters["entries_per_particle"] = perParticle(solver.neighbors().pairEntries(), p);
     state.counters["rebuilds"] = static_cast<double>(solver.neighbors().builds() - builds_before);
+    // Locality: the mean index distance |j - i| over the list's entries (~n/3 in random order).
+    const NeighborList& list = solver.neighbors();
+    double gap = 0.0;
+    for (std::uint32_t i = 0; i + 1 < list.row_start.size(); ++i) {
+        for (std::uint32_t e = list.row_start[i]; e < list.row_start[i + 1]; ++e) {
+            gap += static_cast<double>(list.neighbor[e] - i);
+        }
+    }
+    state.counters["mean_index_gap"] = gap / static_cast<double>(list.pairEntries());
 }
 
 /// One DemSolver::sortParticles() of the made (random-order) bed: Morton keys, sort, the
