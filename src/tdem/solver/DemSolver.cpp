@@ -116,21 +116,14 @@ void DemSolver::step() {
     const double half_dt = 0.5 * dt;
     const std::size_t n = m_particles.localCount();
     auto& x = m_particles.position;
-    auto& v = m_particles.velocity;
-    auto& w = m_particles.angular_velocity;
-    const auto& f = m_particles.force;
-    const auto& t = m_particles.torque;
-    const auto& inv_m = m_particles.inv_mass;
-    const auto& inv_i = m_particles.inv_inertia;
-    const Vec3 g = m_settings.gravity;
+    const auto& v = m_particles.velocity;
     const std::vector<Vec3>& reference = m_neighbors.referencePositions();
     const bool known = reference.size() == n;
     // Half kick, drift and the displacement since the last list build, in one pass.
     double max_move2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : max_move2) if (m_parallel)
     for (std::size_t i = 0; i < n; ++i) {
-        v[i] += (f[i] * inv_m[i] + g) * half_dt;
-        w[i] += t[i] * (inv_i[i] * half_dt);
+        kickOne(i, half_dt);
         x[i] += v[i] * dt;
         if (known) {
             max_move2 = std::max(max_move2, norm2(x[i] - reference[i]));
@@ -151,17 +144,9 @@ void DemSolver::step() {
 
 void DemSolver::kick(double half_dt) noexcept {
     const std::size_t n = m_particles.localCount();
-    auto& v = m_particles.velocity;
-    auto& w = m_particles.angular_velocity;
-    const auto& f = m_particles.force;
-    const auto& t = m_particles.torque;
-    const auto& inv_m = m_particles.inv_mass;
-    const auto& inv_i = m_particles.inv_inertia;
-    const Vec3 g = m_settings.gravity;
 #pragma omp parallel for schedule(static) if (m_parallel)
     for (std::size_t i = 0; i < n; ++i) {
-        v[i] += (f[i] * inv_m[i] + g) * half_dt;
-        w[i] += t[i] * (inv_i[i] * half_dt);
+        kickOne(i, half_dt);
     }
 }
 

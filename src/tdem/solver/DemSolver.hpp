@@ -104,6 +104,12 @@ private:
     void rebuildNeighbors();
     void computeForces();
     void kick(double half_dt) noexcept;
+    /// v += dt/2 (F/m + g), w += dt/2 T/I for particle i: the one kick formula.
+    void kickOne(std::size_t i, double half_dt) noexcept {
+        Particles& p = m_particles;
+        p.velocity[i] += (p.force[i] * p.inv_mass[i] + m_settings.gravity) * half_dt;
+        p.angular_velocity[i] += p.torque[i] * (p.inv_inertia[i] * half_dt);
+    }
 
     Particles& m_particles;
     Walls& m_walls;
