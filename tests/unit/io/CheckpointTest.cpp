@@ -1,3 +1,4 @@
+#include "../ErrorMessage.hpp"
 #include "tdem/io/Checkpoint.hpp"
 
 #include "TestFiles.hpp"
@@ -94,18 +95,8 @@ CheckpointHeader sampleHeader() {
             "mt19937_64 12345"};
 }
 
-std::string messageOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
-}
-
-void expectContains(const std::string& message, const std::string& part) {
-    EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
-}
+using test::expectContains;
+using test::messageOf;
 
 // FNV-1a 64 as its definition gives it (offset basis and prime from the FNV reference), written
 // here independently of the reader to re-seal a file the tests patch on purpose.

@@ -1,3 +1,4 @@
+#include "../ErrorMessage.hpp"
 #include "tdem/solver/HealthCheck.hpp"
 
 #include "tdem/core/Error.hpp"
@@ -19,18 +20,8 @@ namespace {
 constexpr double kRadius = 1e-3;
 constexpr double kCylinderRadius = 6e-3;
 
-std::string messageOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
-}
-
-void expectContains(const std::string& message, const std::string& part) {
-    EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
-}
+using test::expectContains;
+using test::messageOf;
 
 /// Rayleigh time from its definition, t_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766).
 double rayleigh(const Material& m, double radius) {
