@@ -44,6 +44,8 @@ int main(int argc, char** argv) {
     reproduce->add_option("--scale", scale, "small (minutes) or paper (7500 spheres, E = 5e10)")
         ->check(CLI::IsMember({"small", "paper"}));
     add_run_options(reproduce);
+    reproduce->add_flag("--resume", options.resume,
+                        "continue the stages from the newest valid checkpoint in DIR/checkpoints");
 
     tdem::BenchmarkOptions bench_options;
     CLI::App* bench = app.add_subcommand(
