@@ -18,6 +18,7 @@ find_package(fmt REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
 
 add_library(tdem_warnings INTERFACE)
 target_compile_options(tdem_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -33,7 +34,7 @@ add_library(tdem_lib ${TDEM_SOURCES})
 add_library(tdem::lib ALIAS tdem_lib)
 target_include_directories(tdem_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tdem_lib PUBLIC OpenMP::OpenMP_CXX fmt::fmt Eigen3::Eigen
-                               PRIVATE tomlplusplus::tomlplusplus tdem_warnings)
+                               PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json tdem_warnings)
 # No errno from sqrt and friends: the library never reads errno after maths (only after system
 # calls), and without the flag every std::sqrt carries a compare and a call for negative input.
 # Results for finite, in-domain inputs are unchanged (same instruction, same rounding).

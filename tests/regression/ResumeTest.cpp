@@ -1,6 +1,9 @@
 // Reliability: a run killed with SIGKILL (no chance to clean up) and continued with --resume ends
 // in exactly the state of an uninterrupted run, bit for bit (same thread count).
 
+#include "tdem/core/Error.hpp"
+#include "tdem/io/Checkpoint.hpp"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -35,9 +38,9 @@ kinetic_energy_per_particle = 1.0e-8
 plate_speed = 0.02
 target_pressures = [0.3e4, 1e4]
 [heat]
-duration = 10.0
+duration = 100.0
 dt = 0.01
-profile_times = [1.0, 5.0]
+profile_times = [1.0, 50.0]
 [output]
 dir = "out"
 checkpoint_interval = 0.2
@@ -56,24 +59,29 @@ int runTdem(const fs::path& dir, bool resume) {
     return std::system(command.c_str());
 }
 
-/// Whether `marker` (relative to the run folder) exists; for the checkpoint folder, whether it
-/// holds a finished checkpoint (a file with the final name, not a temporary one).
-bool present(const fs::path& dir, const fs::path& marker) {
-    if (marker.filename() != "checkpoints") {
-        return fs::exists(dir / marker);
-    }
+/// Whether the run in `dir` has written a checkpoint in the middle of `stage` (a file with the
+/// final name, so complete: the names are given by an atomic rename).
+bool midStageCheckpoint(const fs::path& dir, const std::string& stage) {
     std::error_code error;
-    for (const auto& entry : fs::directory_iterator(dir / marker, error)) {
-        if (entry.path().extension() == ".tdemckpt") {
-            return true;
+    for (const auto& entry : fs::directory_iterator(dir / "out" / "checkpoints", error)) {
+        if (entry.path().extension() != ".tdemckpt") {
+            continue;
+        }
+        try {
+            const tdem::CheckpointHeader header = tdem::readCheckpointHeader(entry.path());
+            if (header.stage == stage && !header.progressValue("done")) {
+                return true;
+            }
+        } catch (const tdem::Error&) {
+            // pruned while being read
         }
     }
     return false;
 }
 
-/// Starts a run and SIGKILLs it as soon as `marker` is present. Returns false if the run
-/// finished before.
-bool runAndKillWhen(const fs::path& dir, const fs::path& marker) {
+/// Starts a run and SIGKILLs it as soon as it has a checkpoint in the middle of `stage`.
+/// Returns false if the run finished before.
+bool runAndKillWhen(const fs::path& dir, const std::string& stage) {
     const pid_t child = fork();
     if (child == 0) {
         if (chdir(dir.c_str()) != 0) {
@@ -89,7 +97,7 @@ bool runAndKillWhen(const fs::path& dir, const fs::path& marker) {
         if (waitpid(child, &status, WNOHANG) == child) {
             return false;
         }
-        if (present(dir, marker)) {
+        if (midStageCheckpoint(dir, stage)) {
             kill(child, SIGKILL);
             waitpid(child, &status, 0);
             return true;
@@ -114,10 +122,15 @@ TEST_P(KillAndResume, FinalStateEqualsAnUninterruptedRunBitForBit) {
     ASSERT_EQ(runTdem(whole, false), 0) << slurp(whole / "log.txt");
 
     const bool was_killed = runAndKillWhen(killed, GetParam());
-    EXPECT_TRUE(was_killed) << "the run ended before " << GetParam() << " appeared";
+    EXPECT_TRUE(was_killed) << "the run ended before a checkpoint in " << GetParam();
     ASSERT_EQ(runTdem(killed, true), 0) << slurp(killed / "log.txt");
+    // It continued inside the stage (the checkpoint could be a later one of the same stage).
+    EXPECT_NE(slurp(killed / "log.txt").find(std::string("(stage ") + GetParam() + " unfinished"),
+              std::string::npos)
+        << slurp(killed / "log.txt");
 
-    for (const char* file : {"settle/state.csv", "compress/plate.csv", "compress/p0.1/state.csv",
+    for (const char* file : {"settle/state.csv", "compress/plate.csv", "compress/p0.03/state.csv",
+                             "compress/p0.1/state.csv", "heat/p0.03/profile.csv",
                              "heat/p0.1/state.csv", "heat/p0.1/profile.csv"}) {
         const std::string expected = slurp(whole / "out" / file);
         ASSERT_FALSE(expected.empty()) << file;
@@ -126,12 +139,9 @@ TEST_P(KillAndResume, FinalStateEqualsAnUninterruptedRunBitForBit) {
     fs::remove_all(root);
 }
 
-// Killed while settling (after its first periodic checkpoint), while compressing, while heating.
-INSTANTIATE_TEST_SUITE_P(Stages, KillAndResume,
-                         ::testing::Values("out/checkpoints", "out/compress", "out/heat"),
-                         [](const auto& test_info) {
-                             const std::string marker = test_info.param;
-                             return marker.substr(marker.find('/') + 1);
-                         });
+// Killed while settling (after its first periodic checkpoint), while compressing (after the
+// checkpoint of the first saved bed, or a periodic one), while heating (after the first bed).
+INSTANTIATE_TEST_SUITE_P(Stages, KillAndResume, ::testing::Values("settle", "compress", "heat"),
+                         [](const auto& test_info) { return std::string(test_info.param); });
 
 } // namespace

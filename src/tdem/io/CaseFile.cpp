@@ -495,6 +495,9 @@ void readOutput(Section& s, OutputConfig& c) {
     s.read("checkpoint_interval", c.checkpoint_interval);
     s.check("checkpoint_interval", c.checkpoint_interval > 0.0,
             rangeMessage("an interval > 0 [s]", c.checkpoint_interval));
+    long long steps = static_cast<long long>(c.checkpoint_steps);
+    s.read("checkpoint_steps", steps, 0, 1000000000000LL);
+    c.checkpoint_steps = static_cast<std::uint64_t>(steps);
 }
 
 /// Checks that need several sections.

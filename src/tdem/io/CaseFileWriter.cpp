@@ -162,6 +162,7 @@ std::string toToml(const CaseConfig& c) {
     w.number("vtk_interval", c.output.vtk_interval);
     w.number("progress_interval", c.output.progress_interval);
     w.number("checkpoint_interval", c.output.checkpoint_interval);
+    w.integer("checkpoint_steps", static_cast<long long>(c.output.checkpoint_steps));
     return std::move(w).text();
 }
 

@@ -4,6 +4,7 @@
 #include "tdem/io/AtomicFile.hpp"
 
 #include <cmath>
+#include <limits>
 #include <fmt/core.h>
 
 namespace tdem {
@@ -44,6 +45,44 @@ void Json::push(Json value) {
         throw Error("JSON: cannot append to a value that is not an array");
     }
     array->push_back(std::move(value));
+}
+
+const Json* Json::find(std::string_view key) const noexcept {
+    const auto* object = std::get_if<Object>(&m_value);
+    if (object == nullptr) {
+        return nullptr;
+    }
+    for (const auto& [name, value] : *object) {
+        if (name == key) {
+            return &value;
+        }
+    }
+    return nullptr;
+}
+
+double Json::number() const {
+    if (const double* d = std::get_if<double>(&m_value)) {
+        return *d;
+    }
+    if (const std::int64_t* i = std::get_if<std::int64_t>(&m_value)) {
+        return static_cast<double>(*i);
+    }
+    if (isNull()) {
+        return std::numeric_limits<double>::quiet_NaN();
+    }
+    throw Error("JSON: expected a number, got " + dump(0));
+}
+
+double Json::number(std::string_view key) const {
+    const Json* member = find(key);
+    return member ? member->number() : std::numeric_limits<double>::quiet_NaN();
+}
+
+const Json::Array& Json::elements() const {
+    if (const Array* array = std::get_if<Array>(&m_value)) {
+        return *array;
+    }
+    throw Error("JSON: expected an array, got " + dump(0));
 }
 
 std::string jsonQuote(std::string_view text) {

@@ -52,6 +52,16 @@ public:
     /// Appends to an array; a null value becomes an empty array first.
     void push(Json value);
 
+    /// The member `key` of an object; nullptr if this is not an object or has no such member.
+    const Json* find(std::string_view key) const noexcept;
+    /// The value as a double: a number, or NaN for null (how NaN and infinities are written).
+    /// Throws tdem::Error for other types.
+    double number() const;
+    /// The member `key` as a number (number()); NaN if it is missing.
+    double number(std::string_view key) const;
+    /// The elements of an array; throws tdem::Error for other types.
+    const Array& elements() const;
+
     /// The text: `indent` spaces per level (0: one line), ending without a newline.
     std::string dump(int indent = 2) const;
 
@@ -67,5 +77,12 @@ std::string jsonQuote(std::string_view text);
 
 /// Writes value.dump() and a newline to `path`, atomically.
 void writeJsonFile(const std::filesystem::path& path, const Json& value);
+
+/// Parses JSON text (with nlohmann/json); `source` names the text in errors. Integers stay
+/// integers and object members keep their order, so parse(dump(x)).dump() == dump(x).
+Json parseJson(std::string_view text, const std::string& source);
+
+/// Reads and parses a JSON file; a missing or malformed file is a tdem::Error naming it.
+Json readJsonFile(const std::filesystem::path& path);
 
 } // namespace tdem

@@ -156,6 +156,7 @@ struct OutputConfig {
     double vtk_interval = 0.01;
     double progress_interval = 5.0;     ///< wall-clock seconds between progress lines
     double checkpoint_interval = 600.0; ///< wall-clock seconds between checkpoints (--resume)
+    std::uint64_t checkpoint_steps = 0; ///< also one every this many DEM steps; 0: by time only
 };
 
 /// One case: everything a run needs.

@@ -11,7 +11,9 @@
 namespace tdem {
 
 CompressResult compress(DemSolver& solver, const CompressSettings& settings, Progress& progress,
-                        const std::function<void(const TargetReached&)>& on_target) {
+                        const std::function<void(const TargetReached&)>& on_target,
+                        const CompressSafePoint& at_safe_point,
+                        std::optional<CompressResult> resume) {
     Walls& walls = solver.walls();
     const auto plate_index = walls.find("plate");
     if (!plate_index) {
@@ -28,9 +30,11 @@ CompressResult compress(DemSolver& solver, const CompressSettings& settings, Pro
         top = std::max(top, particles.position[i].z + particles.radius[i]);
         smallest_radius = std::min(smallest_radius, particles.radius[i]);
     }
-    plate->point.z = top + settings.start_gap;
-    plate->velocity = {0.0, 0.0, -settings.plate_speed};
-    solver.refresh();
+    if (!resume) {
+        plate->point.z = top + settings.start_gap;
+        plate->velocity = {0.0, 0.0, -settings.plate_speed};
+        solver.refresh();
+    }
 
     const double area = std::numbers::pi * settings.container_radius * settings.container_radius;
     auto sample = [&] {
@@ -38,19 +42,28 @@ CompressResult compress(DemSolver& solver, const CompressSettings& settings, Pro
         return PlateSample{solver.time(), plate->point.z, force, force / area};
     };
     CompressResult result;
-    bool touched = false;
-    std::size_t next = 0;
-    const double start_time = solver.time();
+    if (resume) {
+        result = std::move(*resume);
+    } else {
+        result.start_time = solver.time();
+    }
+    std::size_t next = result.targets.size();
     const std::size_t n_targets = settings.target_pressures.size();
+    const auto safe_point = [&](bool target_saved) {
+        if (at_safe_point) {
+            at_safe_point(result, target_saved);
+        }
+    };
     progress.start("compress", 0.0);
     while (next < n_targets) {
         solver.step();
         const PlateSample now = sample();
-        if (!touched && now.force > 0.0) {
-            touched = true;
+        if (!result.touched && now.force > 0.0) {
+            result.touched = true;
             result.first_contact_plate_z = now.plate_z;
         }
-        if ((solver.stepCount() % settings.record_interval) == 0) {
+        const bool record = (solver.stepCount() % settings.record_interval) == 0;
+        if (record) {
             result.plate_curve.push_back(now);
             const double target = settings.target_pressures[next];
             // Plate travel grows like p^(2/3) in a Hertzian bed: a fairer progress measure.
@@ -72,6 +85,7 @@ CompressResult compress(DemSolver& solver, const CompressSettings& settings, Pro
             result.targets.push_back(reached);
             on_target(reached);
             ++next;
+            safe_point(true);
             continue;
         }
         if (now.plate_z < 2.0 * smallest_radius) {
@@ -79,11 +93,14 @@ CompressResult compress(DemSolver& solver, const CompressSettings& settings, Pro
                                     "{:.4g} Pa (last {:.4g} Pa): is the bed too small?",
                                     now.plate_z, settings.target_pressures[next], now.pressure));
         }
-        if (settings.max_time > 0.0 && now.time - start_time > settings.max_time) {
+        if (settings.max_time > 0.0 && now.time - result.start_time > settings.max_time) {
             throw Error(fmt::format("compress: {:.4g} s passed without reaching {:.4g} Pa "
                                     "(last {:.4g} Pa); raise compress.max_time or plate_speed",
                                     settings.max_time, settings.target_pressures[next],
                                     now.pressure));
+        }
+        if (record) {
+            safe_point(false);
         }
     }
     plate->velocity = {};

@@ -215,8 +215,10 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
                                     file->string()));
         }
         resumed = restoreCheckpoint(*file, solver);
-        fmt::print(stderr, "tdem: resuming from {} (stage {}, step {}, t = {:.6g} s)\n",
-                   file->string(), resumed->stage, solver.stepCount(), solver.time());
+        fmt::print(stderr, "tdem: resuming from {} (stage {} {}, step {}, t = {:.6g} s)\n",
+                   file->string(), resumed->stage,
+                   resumed->progressValue("done") ? "finished" : "unfinished", solver.stepCount(),
+                   solver.time());
     }
     writeFileAtomic(out / "case.toml", case_toml);
 
@@ -240,10 +242,11 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
         return Plan::Fresh;
     };
     // Safe points (between steps, at a stage's checks): blow-up check, then a checkpoint when
-    // output.checkpoint_interval wall seconds have passed. A run that blows up stops with the
-    // cause and keeps its last good checkpoint.
+    // output.checkpoint_interval wall seconds or output.checkpoint_steps steps have passed. A
+    // run that blows up stops with the cause and keeps its last good checkpoint.
     const HealthLimits limits;
     auto last_checkpoint = Clock::now();
+    std::uint64_t last_checkpoint_step = solver.stepCount();
     auto checkpoint = [&](const std::string& stage,
                           std::vector<std::pair<std::string, double>> values) {
         fs::create_directories(checkpoints);
@@ -251,11 +254,17 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
                         CheckpointHeader{stage, std::move(values), case_toml, ""}, solver);
         pruneCheckpoints(checkpoints, 2);
         last_checkpoint = Clock::now();
+        last_checkpoint_step = solver.stepCount();
+    };
+    auto checkpoint_due = [&] {
+        const std::uint64_t every = config.output.checkpoint_steps;
+        return secondsSince(last_checkpoint) >= config.output.checkpoint_interval ||
+               (every > 0 && solver.stepCount() - last_checkpoint_step >= every);
     };
     auto safe_point = [&](const std::string& stage,
                           std::vector<std::pair<std::string, double>> values) {
         checkHealth(solver, solver.walls(), limits);
-        if (secondsSince(last_checkpoint) >= config.output.checkpoint_interval) {
+        if (checkpoint_due()) {
             checkpoint(stage, std::move(values));
         }
     };
@@ -357,21 +366,52 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
     };
     std::vector<SavedBed> saved_beds;
 
-    if (config.compress && plan("compress") == Plan::Skip && config.heat && !config.heat->coupled) {
-        // Resumed after the compression: its beds are on disk, their plate heights in the
-        // checkpoint.
-        for (std::size_t k = 0; k < config.compress->target_pressures.size(); ++k) {
+    // The beds saved before a resumed checkpoint: on disk, their plate heights in the checkpoint.
+    auto load_saved_beds = [&](std::size_t count) {
+        for (std::size_t k = 0; k < count; ++k) {
             const std::string label = pressureLabel(config.compress->target_pressures[k]);
             const auto plate_z = resumed->progressValue(fmt::format("plate_z_{}", k));
-            if (plate_z) {
-                saved_beds.push_back(
-                    {label, readParticleFile(out / "compress" / label / "state.csv").particles,
-                     *plate_z});
+            if (!plate_z) {
+                throw Error(fmt::format("--resume: the checkpoint has no plate height for bed {}",
+                                        label));
             }
+            saved_beds.push_back(
+                {label, readParticleFile(out / "compress" / label / "state.csv").particles,
+                 *plate_z});
         }
+    };
+    // Checkpoint values of the compression so far: the beds saved (their plate samples) and the
+    // plate's first contact. The plate curve itself goes to plate.csv, written just before.
+    auto compress_values = [](const CompressResult& so_far) {
+        std::vector<std::pair<std::string, double>> values{
+            {"touched", so_far.touched ? 1.0 : 0.0},
+            {"first_contact_plate_z", so_far.first_contact_plate_z},
+            {"start_time", so_far.start_time},
+            {"targets_reached", static_cast<double>(so_far.targets.size())}};
+        for (std::size_t k = 0; k < so_far.targets.size(); ++k) {
+            const TargetReached& t = so_far.targets[k];
+            values.emplace_back(fmt::format("plate_z_{}", k), t.plate.plate_z);
+            values.emplace_back(fmt::format("time_{}", k), t.plate.time);
+            values.emplace_back(fmt::format("force_{}", k), t.plate.force);
+            values.emplace_back(fmt::format("pressure_{}", k), t.plate.pressure);
+            values.emplace_back(fmt::format("height_decrease_{}", k), t.height_decrease);
+        }
+        return values;
+    };
+    auto write_plate_curve = [](const fs::path& file, const std::vector<PlateSample>& curve) {
+        CsvTable plate({"time", "plate_z", "force", "pressure"});
+        for (const PlateSample& s : curve) {
+            plate.addRow({s.time, s.plate_z, s.force, s.pressure});
+        }
+        plate.write(file);
+    };
+
+    const bool heat_after = config.compress && config.heat && !config.heat->coupled;
+    if (heat_after && plan("compress") == Plan::Skip) {
+        load_saved_beds(static_cast<std::size_t>(
+            resumed->progressValue("targets_reached").value_or(0.0)));
     }
     if (config.compress && plan("compress") != Plan::Skip) {
-        // Compression restarts from the last finished stage: its checkpoints come at its end.
         const auto start = Clock::now();
         const CompressConfig& c = *config.compress;
         StageOutput output(out / "compress", config.output.vtk);
@@ -382,42 +422,81 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
         settings.container_radius = config.container.radius;
         settings.start_gap = c.start_gap;
         settings.record_interval = stepsFor(c.record_interval, solver.dt());
-        Json beds = Json::array();
-        auto stage_start = Clock::now();
-        const CompressResult result = compress(solver, settings, progress, [&](const TargetReached& t) {
-            StageOutput bed_output(output.dir() / pressureLabel(t.target_pressure), false);
-            Json summary = packingSummary(config, solver);
-            summary["target_pressure"] = t.target_pressure;
-            summary["pressure"] = t.plate.pressure;
-            summary["force"] = t.plate.force;
-            summary["plate_z"] = t.plate.plate_z;
-            summary["height_decrease"] = t.height_decrease;
-            summary["time"] = t.plate.time;
-            summary["wall_time_s"] = secondsSince(stage_start);
-            stage_start = Clock::now();
-            bed_output.save(solver, summary);
-            output.frame(bed.particles, solver.time());
-            beds.push(summary);
-            if (config.heat && !config.heat->coupled) {
-                saved_beds.push_back(
-                    {pressureLabel(t.target_pressure), bed.particles, t.plate.plate_z});
+        std::optional<CompressResult> so_far;
+        if (plan("compress") == Plan::Continue) {
+            // The stage as the checkpoint left it: its beds, and the plate curve up to its time.
+            CompressResult state;
+            state.touched = resumed->progressValue("touched").value_or(0.0) != 0.0;
+            state.first_contact_plate_z =
+                resumed->progressValue("first_contact_plate_z").value_or(0.0);
+            state.start_time = resumed->progressValue("start_time").value_or(solver.time());
+            const auto reached = static_cast<std::size_t>(
+                resumed->progressValue("targets_reached").value_or(0.0));
+            for (std::size_t k = 0; k < reached; ++k) {
+                const auto value = [&](const char* name) {
+                    return resumed->progressValue(fmt::format("{}_{}", name, k)).value_or(NAN);
+                };
+                state.targets.push_back({k, c.target_pressures[k],
+                                         {value("time"), value("plate_z"), value("force"),
+                                          value("pressure")},
+                                         value("height_decrease")});
             }
-        });
-        CsvTable plate({"time", "plate_z", "force", "pressure"});
-        for (const PlateSample& s : result.plate_curve) {
-            plate.addRow({s.time, s.plate_z, s.force, s.pressure});
+            const CsvTable curve = readCsvTable(output.dir() / "plate.csv");
+            for (std::size_t r = 0; r < curve.rows() && curve.at(r, 0) <= solver.time(); ++r) {
+                state.plate_curve.push_back(
+                    {curve.at(r, 0), curve.at(r, 1), curve.at(r, 2), curve.at(r, 3)});
+            }
+            if (heat_after) {
+                load_saved_beds(reached);
+            }
+            so_far = std::move(state);
         }
-        plate.write(output.dir() / "plate.csv");
+        auto stage_start = Clock::now();
+        const CompressResult result = compress(
+            solver, settings, progress,
+            [&](const TargetReached& t) {
+                StageOutput bed_output(output.dir() / pressureLabel(t.target_pressure), false);
+                Json summary = packingSummary(config, solver);
+                summary["target_pressure"] = t.target_pressure;
+                summary["pressure"] = t.plate.pressure;
+                summary["force"] = t.plate.force;
+                summary["plate_z"] = t.plate.plate_z;
+                summary["height_decrease"] = t.height_decrease;
+                summary["time"] = t.plate.time;
+                summary["wall_time_s"] = secondsSince(stage_start);
+                stage_start = Clock::now();
+                bed_output.save(solver, summary);
+                output.frame(bed.particles, solver.time());
+                if (heat_after) {
+                    saved_beds.push_back(
+                        {pressureLabel(t.target_pressure), bed.particles, t.plate.plate_z});
+                }
+            },
+            [&](const CompressResult& state, bool target_saved) {
+                checkHealth(solver, solver.walls(), limits);
+                // A checkpoint after each saved bed but the last (the stage's own follows).
+                const bool last = state.targets.size() == c.target_pressures.size();
+                if ((target_saved && !last) || checkpoint_due()) {
+                    write_plate_curve(output.dir() / "plate.csv", state.plate_curve);
+                    checkpoint("compress", compress_values(state));
+                }
+            },
+            std::move(so_far));
+        write_plate_curve(output.dir() / "plate.csv", result.plate_curve);
+        // The beds' summaries from their files, so a resumed stage lists them as a whole one.
+        Json beds = Json::array();
+        for (const TargetReached& t : result.targets) {
+            beds.push(readJsonFile(output.dir() / pressureLabel(t.target_pressure) /
+                                   "summary.json"));
+        }
         Json summary = Json::object();
         summary["first_contact_plate_z"] = result.first_contact_plate_z;
         summary["beds"] = beds;
         summary["wall_time_s"] = secondsSince(start);
         writeJsonFile(output.dir() / "summary.json", summary);
         study["compress"] = summary;
-        std::vector<std::pair<std::string, double>> values{{"done", 1.0}};
-        for (std::size_t k = 0; k < result.targets.size(); ++k) {
-            values.emplace_back(fmt::format("plate_z_{}", k), result.targets[k].plate.plate_z);
-        }
+        std::vector<std::pair<std::string, double>> values = compress_values(result);
+        values.emplace_back("done", 1.0);
         checkpoint("compress", std::move(values));
     }
 
@@ -440,18 +519,40 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
             }
             saved_beds.push_back({"", bed.particles, plate_z});
         }
+        // A checkpoint after each heated bed (the DEM state is unchanged; it records which beds
+        // are done and the plate heights the remaining ones need); a resumed stage skips those.
+        const auto beds_done = static_cast<std::size_t>(
+            plan("heat") == Plan::Continue ? resumed->progressValue("beds_done").value_or(0.0)
+                                           : 0.0);
+        auto heat_values = [&](std::size_t done) {
+            std::vector<std::pair<std::string, double>> values{
+                {"targets_reached", static_cast<double>(saved_beds.size())},
+                {"beds_done", static_cast<double>(done)}};
+            for (std::size_t k = 0; k < saved_beds.size(); ++k) {
+                values.emplace_back(fmt::format("plate_z_{}", k), saved_beds[k].plate_z);
+            }
+            return values;
+        };
         Json heated = Json::array();
-        for (SavedBed& saved : saved_beds) {
-            Json summary = heatBed(config, std::move(saved.particles), saved.plate_z,
-                                   out / "heat" / saved.label, progress);
+        for (std::size_t k = 0; k < saved_beds.size(); ++k) {
+            SavedBed& saved = saved_beds[k];
+            const fs::path dir = out / "heat" / saved.label;
+            Json summary = k < beds_done ? readJsonFile(dir / "summary.json")
+                                         : heatBed(config, std::move(saved.particles),
+                                                   saved.plate_z, dir, progress);
             summary["bed"] = saved.label;
             heated.push(summary);
+            if (k >= beds_done && k + 1 < saved_beds.size()) {
+                checkpoint("heat", heat_values(k + 1));
+            }
         }
         Json summary = Json::object();
         summary["beds"] = heated;
         summary["wall_time_s"] = secondsSince(start);
         study["heat"] = summary;
-        checkpoint("heat", {{"done", 1.0}});
+        std::vector<std::pair<std::string, double>> values = heat_values(saved_beds.size());
+        values.emplace_back("done", 1.0);
+        checkpoint("heat", std::move(values));
     }
 
     study["plate_z"] = plateHeight(bed.walls);

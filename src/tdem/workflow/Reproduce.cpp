@@ -16,9 +16,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 
 namespace tdem {
 namespace {
@@ -41,27 +39,6 @@ struct BedResult {
     double gamma_rms[2] = {NAN, NAN};
     double pdf_peak = NAN;
 };
-
-/// A small reader for the numbers the study needs from summary.json files it wrote itself.
-double jsonValue(const std::string& text, const std::string& key) {
-    const std::string quoted = "\"" + key + "\": ";
-    const auto at = text.find(quoted);
-    if (at == std::string::npos) {
-        return NAN;
-    }
-    const std::string rest = text.substr(at + quoted.size(), 40);
-    if (rest.rfind("null", 0) == 0) {
-        return NAN;
-    }
-    return std::stod(rest);
-}
-
-std::string readText(const fs::path& file) {
-    std::ifstream in(file);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return buffer.str();
-}
 
 double pdfPeak(const fs::path& contacts) {
     const CsvTable table = readCsvTable(contacts);
@@ -128,13 +105,13 @@ void reproduceStudy(const std::string& scale, const RunOptions& options) {
         BedResult bed;
         bed.label = fmt::format("p{:g}", target / 1e5);
         const fs::path saved = run.output_dir / "compress" / bed.label;
-        const std::string summary = readText(saved / "summary.json");
-        bed.pressure = jsonValue(summary, "pressure");
+        const Json summary = readJsonFile(saved / "summary.json");
+        bed.pressure = summary.number("pressure");
         bed.paper_bar = bed.pressure * scale_to_paper / 1e5;
-        bed.plate_z = jsonValue(summary, "plate_z");
-        bed.height_decrease = jsonValue(summary, "height_decrease");
-        bed.solid_fraction = jsonValue(summary, "solid_fraction");
-        bed.coordination = jsonValue(summary, "coordination");
+        bed.plate_z = summary.number("plate_z");
+        bed.height_decrease = summary.number("height_decrease");
+        bed.solid_fraction = summary.number("solid_fraction");
+        bed.coordination = summary.number("coordination");
         if (fs::exists(saved / "contacts.csv")) {
             bed.pdf_peak = pdfPeak(saved / "contacts.csv");
         }
@@ -143,12 +120,12 @@ void reproduceStudy(const std::string& scale, const RunOptions& options) {
         const fs::path heat_dirs[2] = {run.output_dir / "heat" / bed.label,
                                        run.output_dir / "heat-case-b" / bed.label};
         for (int c = 0; c < 2; ++c) {
-            const std::string heat = readText(heat_dirs[c] / "summary.json");
-            bed.gamma[c] = jsonValue(heat, "gamma");
-            bed.tau[c] = jsonValue(heat, "tau");
-            bed.gamma_rms[c] = jsonValue(heat, "gamma_rms_residual");
+            const Json heat = readJsonFile(heat_dirs[c] / "summary.json");
+            bed.gamma[c] = heat.number("gamma");
+            bed.tau[c] = heat.number("tau");
+            bed.gamma_rms[c] = heat.number("gamma_rms_residual");
             if (c == 0) {
-                bed.kappa_eff = jsonValue(heat, "kappa_eff");
+                bed.kappa_eff = heat.number("kappa_eff");
             }
         }
         beds.push_back(bed);

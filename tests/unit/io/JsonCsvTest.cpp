@@ -1,9 +1,11 @@
+#include "../ErrorMessage.hpp"
 #include "TestFiles.hpp"
 #include "tdem/core/Error.hpp"
 #include "tdem/io/Csv.hpp"
 #include "tdem/io/Json.hpp"
 
 #include <cmath>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <limits>
 
@@ -68,6 +70,40 @@ print(repr(d["stages"][0]["pressure"]), d["stages"][1] == [])
     EXPECT_EQ(*output, "7500 0.30000000000000004 5e-324 -1.7976931348623157e+308\n"
                        "\"p 16 bar \\\"quoted\\\"\\n\\\\ \\u00b5\"\n"
                        "1600000.0 True\n");
+}
+
+TEST(Json, ReadsBackWhatItWroteToTheSameText) {
+    test::TempDir dir("json-read");
+    Json summary;
+    summary["particles"] = 7500;
+    summary["gamma"] = 0.1 + 0.2;
+    summary["tiny"] = 4.9406564584124654e-324;
+    summary["integral"] = 1.6e6; // a float that reads back as a float, not an integer
+    summary["name"] = "p 16 bar \"quoted\"\n\\ \u00b5";
+    summary["bad"] = std::nan("");
+    summary["ok"] = false;
+    summary["beds"].push(Json::numbers({1.0, 2.5}));
+    summary["beds"].push(Json::object());
+    writeJsonFile(dir / "summary.json", summary);
+    const Json back = readJsonFile(dir / "summary.json");
+    EXPECT_EQ(back.dump(), summary.dump());
+    EXPECT_EQ(back.number("particles"), 7500.0);
+    EXPECT_EQ(back.number("gamma"), 0.1 + 0.2);
+    EXPECT_TRUE(std::isnan(back.number("bad")));
+    EXPECT_TRUE(std::isnan(back.number("missing")));
+    EXPECT_EQ(back.find("beds")->elements().size(), 2u);
+    EXPECT_EQ(back.find("nope"), nullptr);
+    EXPECT_THROW(back.find("name")->number(), Error);
+    EXPECT_THROW(back.find("name")->elements(), Error);
+}
+
+TEST(Json, MalformedTextNamesTheFileAndLine) {
+    test::TempDir dir("json-bad");
+    std::ofstream(dir / "summary.json") << "{\n  \"a\": 1,\n  \"b\": [1, 2\n}\n";
+    const std::string message = test::messageOf([&] { (void)readJsonFile(dir / "summary.json"); });
+    test::expectContains(message, (dir / "summary.json").string() + ":4: not valid JSON");
+    test::expectContains(test::messageOf([&] { (void)readJsonFile(dir / "absent.json"); }),
+                         "absent.json: cannot open");
 }
 
 TEST(CsvTable, WritesHeaderAndExactRows) {
