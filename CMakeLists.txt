@@ -26,6 +26,11 @@ target_compile_options(tdem_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
 if(TDEM_NATIVE)
     add_compile_options(-march=native)
 endif()
+# Every multiply and add rounded on its own (no fused multiply-add contraction): the contact
+# loop is vectorised, and a contracted loop body and its scalar remainder would round one pair
+# differently depending on where a thread's share of the entries begins, so results would
+# depend on the thread count.
+add_compile_options(-ffp-contract=off)
 
 # Sources are found by folder so that adding a file needs no edit here; the folders are the
 # architecture (see ARCHITECTURE.md).

@@ -62,6 +62,9 @@ int main(int argc, char** argv) {
     bench->add_option("--bed", bench_options.bed_file,
                       "bed cache, {N} = particle count (default tdem-bench-bed-{N}.csv)");
     bench->add_flag("--heat", bench_options.heat, "couple an explicit heat step every step");
+    bench->add_option("--skin", bench_options.skin,
+                      "Verlet skin [m] (default: 0.1 diameters of the smallest sphere)")
+        ->check(CLI::NonNegativeNumber);
 
     try {
         app.parse(argc, argv);

@@ -59,8 +59,13 @@ inline Vec3 contactVelocity(const Vec3& v_i, const Vec3& v_j, const Vec3& w_i, c
 }
 
 /// Evaluates the contact and advances its history by dt, given the pair's constants and
-/// sqrt(R*) (which the caller often has). Pure apart from `history`. Four square roots and one
-/// division in the common case; the result equals the formulas above to round-off.
+/// sqrt(R*) (which the caller often has). Pure apart from `history`. The result equals the
+/// formulas above to round-off.
+///
+/// Written without branches (both sides of each choice are computed, then one is selected), so
+/// that the DEM's pair loop, which calls this for every list entry, compiles to SIMD code: eight
+/// contacts per AVX-512 instruction. The selected value is the one a branch would compute, so
+/// the numbers are the same as a branching version's, bit for bit.
 inline ContactForce hertzMindlin(const ContactConstants& c, const ContactKinematics& k,
                                  double sqrt_effective_radius, double dt,
                                  TangentialHistory& history) noexcept {
@@ -74,23 +79,20 @@ inline ContactForce hertzMindlin(const ContactConstants& c, const ContactKinemat
 
     // Keep the spring in the current tangent plane with its length (rigid rotation of the
     // contact), scale it down by sqrt(d/d_old) if the contact unloads, then add this step's slip.
-    Vec3 spring = history.spring_force;
-    const double old_length2 = norm2(spring);
-    if (old_length2 > 0.0) {
-        spring -= n * dot(spring, n);
-        double numerator = old_length2;
-        double denominator = norm2(spring);
-        if (d < history.overlap) {
-            numerator *= d;
-            denominator *= history.overlap;
-        }
-        const double scale2 = denominator > 0.0 ? numerator / denominator : 0.0;
-        // The normal turns by ~|w| dt per step, so scale2 - 1 is ~1e-12 while loaded: there
-        // sqrt(1 + x) = 1 + x/2 - x^2/8 + ..., and for |x| < 1e-8 the dropped term is < 2e-17,
-        // below the rounding of the square root itself.
-        const double x = scale2 - 1.0;
-        spring *= std::abs(x) < 1e-8 ? 1.0 + 0.5 * x : std::sqrt(scale2);
-    }
+    const Vec3 old = history.spring_force;
+    const double old_length2 = norm2(old);
+    const Vec3 projected = old - n * dot(old, n);
+    const double projected_length2 = norm2(projected);
+    const bool unloading = d < history.overlap;
+    const double numerator = unloading ? old_length2 * d : old_length2;
+    const double denominator = unloading ? projected_length2 * history.overlap : projected_length2;
+    const double scale2 = denominator > 0.0 ? numerator / denominator : 0.0;
+    // The normal turns by ~|w| dt per step, so scale2 - 1 is ~1e-12 while loaded: there
+    // sqrt(1 + x) = 1 + x/2 - x^2/8 + ..., and for |x| < 1e-8 the dropped term is < 2e-17,
+    // below the rounding of the square root itself.
+    const double x = scale2 - 1.0;
+    const double factor = std::abs(x) < 1e-8 ? 1.0 + 0.5 * x : std::sqrt(scale2);
+    Vec3 spring = select(old_length2 > 0.0, projected * factor, old);
     const Vec3 vt = k.relative_velocity - n * vn;
     const double kt = c.shear_factor * sqrt_effective_radius * sqrt_d;
     spring -= vt * (kt * dt);
@@ -99,10 +101,9 @@ inline ContactForce hertzMindlin(const ContactConstants& c, const ContactKinemat
     Vec3 ft = spring - vt * eta_t;
     const double ft_max = c.friction * fn;
     const double ft_length2 = norm2(ft);
-    if (ft_length2 > ft_max * ft_max) {
-        ft *= ft_max / std::sqrt(ft_length2);
-        spring = ft + vt * eta_t;
-    }
+    const bool sliding = ft_length2 > ft_max * ft_max;
+    ft = select(sliding, ft * (ft_max / std::sqrt(ft_length2)), ft);
+    spring = select(sliding, ft + vt * eta_t, spring);
     history.spring_force = spring;
     history.overlap = d;
     return {n * fn + ft, ft, fn};

@@ -46,6 +46,11 @@ constexpr Vec3 cross(const Vec3& a, const Vec3& b) noexcept {
 }
 constexpr double norm2(const Vec3& a) noexcept { return dot(a, a); }
 inline double norm(const Vec3& a) noexcept { return std::sqrt(norm2(a)); }
+/// `condition ? a : b`, component by component: a select, not a branch, so that loops using it
+/// vectorise.
+constexpr Vec3 select(bool condition, const Vec3& a, const Vec3& b) noexcept {
+    return {condition ? a.x : b.x, condition ? a.y : b.y, condition ? a.z : b.z};
+}
 inline bool isFinite(const Vec3& a) noexcept {
     return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
 }

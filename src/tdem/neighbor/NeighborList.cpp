@@ -219,6 +219,14 @@ void NeighborList::buildIncoming(std::size_t n) {
     for (std::uint32_t e = 0; e < neighbor.size(); ++e) {
         incoming_entry[fill[neighbor[e]]++] = e;
     }
+    indexOwners();
+}
+
+void NeighborList::indexOwners() {
+    m_owner.resize(neighbor.size());
+    for (std::uint32_t i = 0; i + 1 < row_start.size(); ++i) {
+        std::fill(m_owner.begin() + row_start[i], m_owner.begin() + row_start[i + 1], i);
+    }
 }
 
 void NeighborList::buildWalls(const Particles& particles, const Walls& walls_in) {
@@ -261,7 +269,7 @@ std::size_t NeighborList::memoryBytes() const noexcept {
     std::size_t bytes = heapBytes(row_start) + heapBytes(neighbor) + heapBytes(history) +
                         heapBytes(incoming_start) + heapBytes(incoming_entry) + heapBytes(walls) +
                         heapBytes(m_reference_positions) + heapBytes(m_reference_wall_points) +
-                        heapBytes(m_old_row_start) + heapBytes(m_old_neighbor) +
+                        heapBytes(m_owner) + heapBytes(m_old_row_start) + heapBytes(m_old_neighbor) +
                         heapBytes(m_old_history);
     for (const WallEntries& w : walls) {
         bytes += heapBytes(w.particle) + heapBytes(w.history);

@@ -54,6 +54,9 @@ public:
     void permute(std::span<const std::uint32_t> order);
 
     std::size_t pairEntries() const noexcept { return neighbor.size(); }
+    /// The row (particle i) of each pair entry, derived from row_start: lets a pair loop run flat
+    /// over entries, which vectorises (rows hold a few entries each).
+    const std::vector<std::uint32_t>& owners() const noexcept { return m_owner; }
     std::size_t builds() const noexcept { return m_builds; }
     double skin() const noexcept { return m_skin; }
 
@@ -75,11 +78,13 @@ public:
         m_builds = saved.builds;
         m_reference_positions = std::move(saved.positions);
         m_reference_wall_points = std::move(saved.wall_points);
+        indexOwners();
     }
 
 private:
     void buildPairs(const Particles& particles);
     void buildIncoming(std::size_t n);
+    void indexOwners();
     void buildWalls(const Particles& particles, const Walls& walls_in);
 
     double m_skin = 0.0;
@@ -87,6 +92,7 @@ private:
     CellGrid m_grid;
     std::vector<Vec3> m_reference_positions;
     std::vector<Vec3> m_reference_wall_points;
+    std::vector<std::uint32_t> m_owner;
     // Previous lists, kept to carry history across a rebuild without reallocating each time.
     std::vector<std::uint32_t> m_old_row_start;
     std::vector<std::uint32_t> m_old_neighbor;

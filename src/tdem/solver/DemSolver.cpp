@@ -2,6 +2,9 @@
 
 #include "tdem/contact/HertzMindlin.hpp"
 #include "tdem/core/Error.hpp"
+#include "tdem/solver/PairForceKernel.hpp"
+
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -158,60 +161,31 @@ void DemSolver::computeForces() {
     m_entry_force.resize(list.pairEntries());
     m_entry_torque_axis.resize(list.pairEntries());
 
-    // Local restrict pointers: the stores to history and entry arrays cannot alias the particle
-    // arrays, so the compiler keeps their data pointers in registers across the loop.
-    const Vec3* __restrict x = p.position.data();
-    const Vec3* __restrict v = p.velocity.data();
-    const Vec3* __restrict spin = p.angular_velocity.data();
-    const double* __restrict radius = p.radius.data();
-    const double* __restrict mass = p.mass.data();
-    const std::uint16_t* __restrict type = p.material.data();
-    const std::uint32_t* __restrict row_start = list.row_start.data();
-    const std::uint32_t* __restrict neighbor = list.neighbor.data();
-    TangentialHistory* __restrict history = list.history.data();
-    Vec3* __restrict entry_force = m_entry_force.data();
-    Vec3* __restrict entry_axis = m_entry_torque_axis.data();
-    const ContactTable& table = m_table;
-
-#pragma omp parallel for schedule(dynamic, 128) if (m_parallel)
-    for (std::size_t i = 0; i < n; ++i) {
-        const Vec3 xi = x[i];
-        const Vec3 vi = v[i];
-        const Vec3 wi = spin[i];
-        const double ri = radius[i];
-        const double mi = mass[i];
-        for (std::uint32_t e = row_start[i]; e < row_start[i + 1]; ++e) {
-            const std::uint32_t j = neighbor[e];
-            const Vec3 d = xi - x[j];
-            const double distance2 = norm2(d);
-            const double rj = radius[j];
-            const double reach = ri + rj;
-            if (distance2 >= reach * reach) {
-                history[e] = TangentialHistory{};
-                entry_force[e] = Vec3{};
-                entry_axis[e] = Vec3{};
-                continue;
-            }
-            const double distance = std::sqrt(distance2);
-            // One division for 1/distance, R* = ri rj / reach and m* = mi mj / (mi + mj).
-            const double mj = mass[j];
-            const double mass_sum = mi + mj;
-            const double q = 1.0 / (distance * reach * mass_sum);
-            const Vec3 normal = d * (reach * mass_sum * q);
-            const double r_eff = ri * rj * (distance * mass_sum * q);
-            const ContactKinematics k{normal, reach - distance,
-                                      contactVelocity(vi, v[j], wi, spin[j], ri, rj, normal), r_eff,
-                                      mi * mj * (distance * reach * q)};
-            const ContactForce c = hertzMindlin(table.constants(type[i], type[j]), k,
-                                                std::sqrt(r_eff), dt, history[e]);
-            entry_force[e] = c.force;
-            entry_axis[e] = cross(normal, c.tangential);
-        }
+    const PairForceArrays arrays{p.position.data(),        p.velocity.data(),
+                                 p.angular_velocity.data(), p.radius.data(),
+                                 p.mass.data(),            p.material.data(),
+                                 list.owners().data(),     list.neighbor.data(),
+                                 list.history.data(),      m_entry_force.data(),
+                                 m_entry_torque_axis.data()};
+    const std::size_t pair_entries = list.pairEntries();
+    const bool one_material = std::all_of(p.material.begin(), p.material.end(),
+                                          [](std::uint16_t m) { return m == 0; });
+    // Equal shares of the entries per thread (the loop is uniform: every entry costs the same).
+#pragma omp parallel if (m_parallel)
+    {
+        const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+        const auto t = static_cast<std::size_t>(omp_get_thread_num());
+        pairForces(arrays, m_table, dt, pair_entries * t / threads,
+                   pair_entries * (t + 1) / threads, one_material);
     }
 
     // Gather in a fixed order per particle: own row, then incoming entries, both ascending. (A
     // block: the walls below add to p.force through the vector, not this restrict pointer.)
     {
+        const std::uint32_t* __restrict row_start = list.row_start.data();
+        const double* __restrict radius = p.radius.data();
+        const Vec3* __restrict entry_force = m_entry_force.data();
+        const Vec3* __restrict entry_axis = m_entry_torque_axis.data();
         const std::uint32_t* __restrict incoming_start = list.incoming_start.data();
         const std::uint32_t* __restrict incoming_entry = list.incoming_entry.data();
         Vec3* __restrict force_out = p.force.data();
@@ -240,7 +214,7 @@ void DemSolver::computeForces() {
         const std::size_t count = entries.particle.size();
         m_wall_entry_force.resize(count);
         // A particle appears at most once per wall, so the update of p.force is race-free.
-#pragma omp parallel for schedule(static) if (m_parallel && count >= m_settings.parallel_threshold)
+#pragma omp parallel for schedule(static) if (m_parallel && count >= 256)
         for (std::size_t k = 0; k < count; ++k) {
             const std::uint32_t i = entries.particle[k];
             const WallContactGeometry g = wall.contact(p.position[i], p.radius[i]);

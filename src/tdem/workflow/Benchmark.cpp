@@ -91,15 +91,19 @@ struct Repeat {
     std::uint64_t checksum = 0;
     double contacts_per_particle = 0.0;
     std::size_t rebuilds = 0;
+    double entries_per_particle = 0.0;
     std::size_t bytes = 0;
     double kinetic_energy = 0.0;
 };
 
-Repeat runOnce(const DenseBed& bed, double dt, std::uint64_t steps, bool heat) {
+Repeat runOnce(const DenseBed& bed, double dt, const BenchmarkOptions& options) {
+    const bool heat = options.heat;
+    const std::uint64_t steps = options.steps;
     Particles p = bed.particles;
     Walls walls = bed.walls;
     DemSettings settings;
     settings.dt = dt;
+    settings.skin = options.skin;
     DemSolver solver(p, walls, bed.materials, settings);
     std::optional<HeatCoupling> coupling;
     if (heat) {
@@ -112,6 +116,8 @@ Repeat runOnce(const DenseBed& bed, double dt, std::uint64_t steps, bool heat) {
     Repeat r;
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     r.rebuilds = solver.neighbors().builds() - builds_before;
+    r.entries_per_particle = static_cast<double>(solver.neighbors().pairEntries()) /
+                             static_cast<double>(p.size());
     r.checksum = positionChecksum(p);
     PairContacts pairs;
     WallContacts wall_contacts;
@@ -170,15 +176,15 @@ std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::
                    path, bed.particles.size(), s.height, s.solid_fraction, s.contacts_per_particle,
                    s.wall_contacts_per_particle, s.steps, s.seconds, dt, options.steps,
                    options.repeats, options.heat ? ", explicit heat step every step" : "");
-        fmt::print(out, "{:>10} {:>7} {:>16} {:>12} {:>8} {:>10} {:>12} {:>18}\n", "particles",
-                   "threads", "particle-steps/s", "contacts/p", "rebuilds", "bytes/p", "KE [J]",
-                   "checksum");
+        fmt::print(out, "{:>10} {:>7} {:>16} {:>12} {:>8} {:>10} {:>12} {:>18} {:>10}\n",
+                   "particles", "threads", "particle-steps/s", "contacts/p", "rebuilds", "bytes/p",
+                   "KE [J]", "checksum", "entries/p");
         std::fflush(out);
         for (const int t : threads) {
             omp_set_num_threads(t);
             std::vector<Repeat> repeats;
             for (int k = 0; k < options.repeats; ++k) {
-                repeats.push_back(runOnce(bed, dt, options.steps, options.heat));
+                repeats.push_back(runOnce(bed, dt, options));
             }
             BenchmarkResult r;
             r.particles = count;
@@ -191,6 +197,7 @@ std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::
             });
             r.contacts_per_particle = repeats.front().contacts_per_particle;
             r.rebuilds = repeats.front().rebuilds;
+            r.entries_per_particle = repeats.front().entries_per_particle;
             r.kinetic_energy = repeats.front().kinetic_energy;
             r.bytes_per_particle =
                 static_cast<double>(repeats.front().bytes) / static_cast<double>(count);
@@ -203,10 +210,10 @@ std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::
                                           static_cast<double>(options.steps) /
                                           seconds[seconds.size() / 2];
             fmt::print(out,
-                       "{:>10} {:>7} {:>16.4e} {:>12.3f} {:>8} {:>10.0f} {:>12.4e} {:>016x}{}\n",
+                       "{:>10} {:>7} {:>16.4e} {:>12.3f} {:>8} {:>10.0f} {:>12.4e} {:>016x} {:>10.3f}{}\n",
                        r.particles, r.threads, r.particle_steps_per_second, r.contacts_per_particle,
                        r.rebuilds, r.bytes_per_particle, r.kinetic_energy, r.checksum,
-                       r.repeats_agree ? "" : " (repeats differ)");
+                       r.entries_per_particle, r.repeats_agree ? "" : " (repeats differ)");
             std::fflush(out);
             results.push_back(r);
         }

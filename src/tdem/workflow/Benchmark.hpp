@@ -22,6 +22,8 @@ struct BenchmarkOptions {
     /// Couples an explicit heat step every DEM step (conductance network rebuilt from the
     /// current contacts, bottom wall isothermal, side adiabatic).
     bool heat = false;
+    /// Verlet skin [m]; 0: the solver's default (0.1 diameters of the smallest sphere).
+    double skin = 0.0;
     /// The bed to make (default: the paper's); its count is replaced by each of `particles`.
     DenseBedSpec bed_spec;
 };
@@ -35,6 +37,7 @@ struct BenchmarkResult {
     double particle_steps_per_second = 0; ///< median over the repeats
     double contacts_per_particle = 0.0;   ///< 2 pairs / N at the end
     std::size_t rebuilds = 0;             ///< neighbour-list rebuilds during the timed steps
+    double entries_per_particle = 0.0;    ///< pair entries of the (half) neighbour list / N
     double bytes_per_particle = 0.0;      ///< particle arrays + solver arrays + neighbour list
     /// Translational kinetic energy sum m v^2 / 2 at the end [J] (what LIGGGHTS and LAMMPS print
     /// as ke), to check that peers run the same physics.

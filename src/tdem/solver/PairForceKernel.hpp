@@ -1,0 +1,101 @@
+#pragma once
+
+// The DEM's innermost loop: Hertz-Mindlin on a range of neighbour-list entries.
+
+#include "tdem/contact/ContactParameters.hpp"
+#include "tdem/contact/HertzMindlin.hpp"
+#include "tdem/core/Vec3.hpp"
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+namespace tdem {
+
+/// The particle arrays and list arrays the pair loop reads and writes. Restrict: the outputs
+/// (history, entry_force, entry_axis) never alias the inputs.
+struct PairForceArrays {
+    const Vec3* __restrict position;
+    const Vec3* __restrict velocity;
+    const Vec3* __restrict spin;
+    const double* __restrict radius;
+    const double* __restrict mass;
+    const std::uint16_t* __restrict type;
+    const std::uint32_t* __restrict owner;    ///< entry -> i
+    const std::uint32_t* __restrict neighbor; ///< entry -> j
+    TangentialHistory* __restrict history;
+    Vec3* __restrict entry_force; ///< force on i
+    Vec3* __restrict entry_axis;  ///< n x F_t; the torque on a sphere is -R times this
+};
+
+namespace detail {
+
+/// The loop of pairForces(). `kOneMaterial`: every particle has material 0, so the pair's
+/// constants are loop-invariant (a per-entry lookup of a struct keeps GCC from vectorising).
+template <bool kOneMaterial>
+void pairForceLoop(const PairForceArrays& a, const ContactTable& table, double dt,
+                   std::size_t begin, std::size_t end) noexcept {
+    const Vec3* __restrict x = a.position;
+    const Vec3* __restrict v = a.velocity;
+    const Vec3* __restrict spin = a.spin;
+    const double* __restrict radius = a.radius;
+    const double* __restrict mass = a.mass;
+    const std::uint16_t* __restrict type = a.type;
+    const std::uint32_t* __restrict owner = a.owner;
+    const std::uint32_t* __restrict neighbor = a.neighbor;
+    TangentialHistory* __restrict history = a.history;
+    Vec3* __restrict entry_force = a.entry_force;
+    Vec3* __restrict entry_axis = a.entry_axis;
+    const ContactConstants single = table.constants(0, 0);
+    const Vec3 zero{};
+#pragma GCC ivdep
+    for (std::size_t e = begin; e < end; ++e) {
+        const std::uint32_t i = owner[e];
+        const std::uint32_t j = neighbor[e];
+        const Vec3 d = x[i] - x[j];
+        const double distance2 = norm2(d);
+        const double ri = radius[i];
+        const double rj = radius[j];
+        const double reach = ri + rj;
+        const bool touching = distance2 < reach * reach;
+        const double distance = std::sqrt(distance2);
+        // One division for 1/distance, R* = ri rj / reach and m* = mi mj / (mi + mj).
+        const double mi = mass[i];
+        const double mj = mass[j];
+        const double mass_sum = mi + mj;
+        const double q = 1.0 / (distance * reach * mass_sum);
+        const Vec3 normal = d * (reach * mass_sum * q);
+        const double r_eff = ri * rj * (distance * mass_sum * q);
+        const ContactKinematics k{normal, reach - distance,
+                                  contactVelocity(v[i], v[j], spin[i], spin[j], ri, rj, normal),
+                                  r_eff, mi * mj * (distance * reach * q)};
+        TangentialHistory h = history[e];
+        const ContactForce c =
+            hertzMindlin(kOneMaterial ? single : table.constants(type[i], type[j]), k,
+                         std::sqrt(r_eff), dt, h);
+        history[e].spring_force = select(touching, h.spring_force, zero);
+        history[e].overlap = touching ? h.overlap : 0.0;
+        entry_force[e] = select(touching, c.force, zero);
+        entry_axis[e] = select(touching, cross(normal, c.tangential), zero);
+    }
+}
+
+} // namespace detail
+
+/// Entries [begin, end): evaluates each pair, advances its history, and writes its force and
+/// torque axis (zeros and a cleared history when the spheres are apart). Every entry is written
+/// from its own pair only, so the result is the same however the entries are split between
+/// threads. The loop is flat over entries and branch-free (hertzMindlin selects rather than
+/// branches), so with one particle material it compiles to AVX-512 with gathers: eight entries
+/// per instruction, the same numbers as a scalar loop. `one_material`: all particles are of
+/// material 0.
+inline void pairForces(const PairForceArrays& a, const ContactTable& table, double dt,
+                       std::size_t begin, std::size_t end, bool one_material) noexcept {
+    if (one_material) {
+        detail::pairForceLoop<true>(a, table, dt, begin, end);
+    } else {
+        detail::pairForceLoop<false>(a, table, dt, begin, end);
+    }
+}
+
+} // namespace tdem
