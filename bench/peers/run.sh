@@ -12,17 +12,16 @@ work=${WORK:-./tdem-peers}
 mkdir -p "$work"
 bed="$work/tdem-bench-bed-$particles.csv"
 
+# One Verlet skin for every code: 0.1 diameters of the bench bed's 2 mm spheres (the peers'
+# usual choice; tdem's own default is 0.025 diameters, see docs/performance.md).
+skin=0.0004
 # tdem first: it makes (or reads) the bed and says the dt it uses.
-"$tdem" bench --particles "$particles" --threads 1 --steps "$steps" --bed "$bed" \
+"$tdem" bench --particles "$particles" --threads 1 --steps "$steps" --bed "$bed" --skin "$skin" \
     | tee "$work/tdem.log"
 dt=$(sed -n 's/^dt = \([^ ]*\) s.*/\1/p' "$work/tdem.log")
 tdem_rate=$(awk -v n="$particles" '$1 == n && $2 == 1 { print $3 }' "$work/tdem.log")
 tdem_ke=$(awk -v n="$particles" '$1 == n && $2 == 1 { print $7 }' "$work/tdem.log")
 /usr/bin/python3 "$here/bed_to_lammps.py" "$bed" "$work/bed.data"
-# tdem's default skin: 0.1 of the smallest diameter.
-skin=$(/usr/bin/python3 -c "import csv,sys
-rows=[l for l in open(sys.argv[1]) if l.strip() and not l.startswith('#')]
-print(0.2*min(float(r['radius']) for r in csv.DictReader(rows)))" "$bed")
 
 # Loop time of T on P procs for S steps with A atoms[, finish time ...] -> A S / T.
 rate() {

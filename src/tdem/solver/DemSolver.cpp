@@ -37,7 +37,7 @@ DemSolver::DemSolver(Particles& particles, Walls& walls, std::vector<Material> m
     m_parallel = m_particles.size() >= m_settings.parallel_threshold;
     if (m_settings.skin <= 0.0) {
         const auto smallest = std::min_element(particles.radius.begin(), particles.radius.end());
-        m_settings.skin = smallest == particles.radius.end() ? 1e-3 : 0.2 * *smallest;
+        m_settings.skin = smallest == particles.radius.end() ? 1e-3 : 0.05 * *smallest;
     }
     refresh();
 }

@@ -180,7 +180,7 @@ struct CaseConfig {
 double mechanicalTimeStep(const SimulationConfig& simulation, const Material& material,
                           double min_radius) noexcept;
 
-/// The Verlet-list skin [m]: simulation.neighbor_skin if set, else 0.1 diameters of a sphere of
+/// The Verlet-list skin [m]: simulation.neighbor_skin if set, else 0.025 diameters of a sphere of
 /// `max_radius` [m].
 double neighborSkin(const SimulationConfig& simulation, double max_radius) noexcept;
 
