@@ -24,6 +24,7 @@ void NeighborList::build(const Particles& particles, const Walls& walls_in, doub
     m_skin = skin;
     buildPairs(particles);
     buildIncoming(particles.size());
+    releaseScratch();
     buildWalls(particles, walls_in);
     m_reference_positions = particles.position;
     m_reference_wall_points.resize(walls_in.size());
@@ -133,8 +134,7 @@ void NeighborList::permute(std::span<const std::uint32_t> order) {
     }
     if (row_start.size() == n + 1) {
         // Each old entry (i, j > i) goes to row min(i', j') of the new labels.
-        // The build's scratch arrays take the new rows (no fresh pages: a sort costs a fraction of
-        // a build); build() swaps them back out anyway.
+        // The new rows go into the build's scratch arrays, which are then swapped in.
         std::vector<std::uint32_t>& start = m_old_row_start;
         start.assign(n + 1, 0);
         for (std::uint32_t i = 0; i < n; ++i) {
@@ -177,6 +177,7 @@ void NeighborList::permute(std::span<const std::uint32_t> order) {
         neighbor.swap(new_neighbor);
         history.swap(new_history);
         buildIncoming(n);
+        releaseScratch();
     }
     for (WallEntries& entries : walls) {
         const std::size_t count = entries.particle.size();
@@ -220,6 +221,15 @@ void NeighborList::buildIncoming(std::size_t n) {
         incoming_entry[fill[neighbor[e]]++] = e;
     }
     indexOwners();
+}
+
+void NeighborList::releaseScratch() {
+    // The previous rows are needed only while a build merges their histories (or a permutation
+    // fills the new rows): between builds they would be a third of the list's memory. A build
+    // allocates them afresh; builds come thousands of steps apart.
+    std::vector<std::uint32_t>().swap(m_old_row_start);
+    std::vector<std::uint32_t>().swap(m_old_neighbor);
+    std::vector<TangentialHistory>().swap(m_old_history);
 }
 
 void NeighborList::indexOwners() {

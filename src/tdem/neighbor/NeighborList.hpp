@@ -85,6 +85,7 @@ private:
     void buildPairs(const Particles& particles);
     void buildIncoming(std::size_t n);
     void indexOwners();
+    void releaseScratch();
     void buildWalls(const Particles& particles, const Walls& walls_in);
 
     double m_skin = 0.0;
@@ -93,7 +94,7 @@ private:
     std::vector<Vec3> m_reference_positions;
     std::vector<Vec3> m_reference_wall_points;
     std::vector<std::uint32_t> m_owner;
-    // Previous lists, kept to carry history across a rebuild without reallocating each time.
+    // Previous lists, used while a rebuild carries the histories over (empty between builds).
     std::vector<std::uint32_t> m_old_row_start;
     std::vector<std::uint32_t> m_old_neighbor;
     std::vector<TangentialHistory> m_old_history;
