@@ -407,21 +407,51 @@ void appendNumber(fmt::memory_buffer& out, double value, char separator) {
     fmt::format_to(std::back_inserter(out), "{}{:.17g}", separator, value);
 }
 
-} // namespace
-
-ParticleFileContents parseParticleText(std::string_view text, const std::string& source_name) {
-    // Spreadsheets often start a UTF-8 CSV with a byte-order mark; it is not part of the header.
+/// `text` without a leading UTF-8 byte-order mark: spreadsheets often start a CSV with one, and it
+/// is not part of the header.
+std::string_view withoutByteOrderMark(std::string_view text) noexcept {
     constexpr std::string_view byte_order_mark = "\xEF\xBB\xBF";
     if (text.substr(0, byte_order_mark.size()) == byte_order_mark) {
         text.remove_prefix(byte_order_mark.size());
     }
-    const std::vector<Line> lines = splitLines(text);
+    return text;
+}
+
+/// The format of a file whose first non-blank line is `first`. A Yade file starts with the word
+/// "#format"; a CSV comment such as "#formatted by ..." does not make one.
+ParticleFileFormat formatOf(std::string_view first) {
+    if (isItem(first, "ITEM:")) {
+        return ParticleFileFormat::LammpsDump;
+    }
+    const std::vector<std::string_view> words = splitFields(first, false);
+    return !words.empty() && words[0] == "#format" ? ParticleFileFormat::YadeText
+                                                   : ParticleFileFormat::Csv;
+}
+
+} // namespace
+
+ParticleFileFormat detectParticleFileFormat(std::string_view text) {
+    text = withoutByteOrderMark(text);
+    while (!text.empty()) {
+        const std::size_t end = text.find('\n');
+        if (!isBlank(text.substr(0, end))) {
+            return formatOf(text.substr(0, end));
+        }
+        text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
+    }
+    return ParticleFileFormat::Csv;
+}
+
+ParticleFileContents parseParticleText(std::string_view text, const std::string& source_name) {
+    const std::vector<Line> lines = splitLines(withoutByteOrderMark(text));
     const auto first = std::find_if(lines.begin(), lines.end(),
                                     [](const Line& line) { return !isBlank(line.text); });
-    if (first != lines.end() && isItem(first->text, "ITEM:")) {
+    const ParticleFileFormat format =
+        first == lines.end() ? ParticleFileFormat::Csv : formatOf(first->text);
+    if (format == ParticleFileFormat::LammpsDump) {
         return parseDump(lines, source_name);
     }
-    if (first != lines.end() && isItem(first->text, "#format")) {
+    if (format == ParticleFileFormat::YadeText) {
         const std::vector<std::string_view> words = splitFields(first->text, false);
         if (words.size() != 2 || words[1] != "x_y_z_r") {
             throw Error(ErrorContext{source_name, first->number, ""},

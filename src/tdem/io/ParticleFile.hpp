@@ -19,8 +19,8 @@
 // per line as blank-separated `x y z r`; other '#' lines are comments.
 //
 // The format is detected from the content: a file whose first non-blank line starts with "ITEM:"
-// is a dump, with "#format" a Yade text file, anything else CSV. Particles keep the file's row
-// order; each gets material 0.
+// is a dump, with the word "#format" a Yade text file, anything else CSV. Particles keep the
+// file's row order; each gets material 0.
 
 #include "tdem/core/Particles.hpp"
 #include "tdem/core/Vec3.hpp"
@@ -65,6 +65,9 @@ ParticleFileContents readParticleFile(const std::filesystem::path& file);
 
 /// As readParticleFile, from text; `source_name` names it in errors.
 ParticleFileContents parseParticleText(std::string_view text, const std::string& source_name);
+
+/// The format parseParticleText reads `text` as (see the detection rule above).
+ParticleFileFormat detectParticleFileFormat(std::string_view text);
 
 /// The local particles as CSV: `id,x,y,z,radius,vx,vy,vz,wx,wy,wz,temperature`, 17 digits.
 std::string particlesToCsv(const Particles& particles);

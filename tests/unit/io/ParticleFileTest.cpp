@@ -164,6 +164,17 @@ TEST(ParticleFile, ReadsYadeText) {
     EXPECT_EQ(read.particles.radius[1], 0.0025);
 }
 
+TEST(ParticleFile, FormatIsDetectedFromTheFirstLine) {
+    EXPECT_EQ(detectParticleFileFormat("\n  ITEM: TIMESTEP\n0\n"), ParticleFileFormat::LammpsDump);
+    EXPECT_EQ(detectParticleFileFormat("\xEF\xBB\xBF#format x_y_z_r\n"),
+              ParticleFileFormat::YadeText);
+    EXPECT_EQ(detectParticleFileFormat(""), ParticleFileFormat::Csv);
+    // A comment that merely starts with the letters of the marker is a CSV comment.
+    const char* csv = "#formatted by hand\nx,y,z,radius\n0,0,0,1\n";
+    EXPECT_EQ(detectParticleFileFormat(csv), ParticleFileFormat::Csv);
+    EXPECT_EQ(parseParticleText(csv, "bed.csv").particles.size(), 1u);
+}
+
 TEST(ParticleFile, DumpWithDiameterAndLiggghtsTemperature) {
     const ParticleFileContents read = parseParticleText(
         "ITEM: TIMESTEP\n5\nITEM: NUMBER OF ATOMS\n1\nITEM: ATOMS id x y z diameter f_Temp[0]\n"
