@@ -19,8 +19,8 @@
 // per line as blank-separated `x y z r`; other '#' lines are comments.
 //
 // The format is detected from the content: a file whose first non-blank line starts with "ITEM:"
-// is a dump, with "#format" a Yade text file, anything else CSV. Particles keep the file's row
-// order; each gets material 0.
+// is a dump, with the word "#format" a Yade text file, anything else CSV. Particles keep the
+// file's row order; each gets material 0.
 
 #include "tdem/core/Particles.hpp"
 #include "tdem/core/Vec3.hpp"
@@ -59,12 +59,17 @@ struct ParticleFileContents {
 /// Reads a CSV file, LIGGGHTS/LAMMPS text dump or Yade text file. Throws tdem::Error naming the
 /// file, line, column and what is wrong: missing or unknown columns, a wrong number of fields, text
 /// that is not a number, NaN/inf, a radius <= 0, a temperature < 0 (0 K means not set), duplicate
-/// ids, a declared atom count that does not match the rows, a truncated file, or no particles at
-/// all.
+/// ids, a declared atom count that does not match the rows, a truncated file, no particles at
+/// all, two spheres overlapping by more than the run's health check allows (25% of the smaller
+/// radius, HealthLimits::max_relative_overlap; e.g. one sphere listed twice), or a bed whose
+/// extent overflows a double.
 ParticleFileContents readParticleFile(const std::filesystem::path& file);
 
 /// As readParticleFile, from text; `source_name` names it in errors.
 ParticleFileContents parseParticleText(std::string_view text, const std::string& source_name);
+
+/// The format parseParticleText reads `text` as (see the detection rule above).
+ParticleFileFormat detectParticleFileFormat(std::string_view text);
 
 /// The local particles as CSV: `id,x,y,z,radius,vx,vy,vz,wx,wy,wz,temperature`, 17 digits.
 std::string particlesToCsv(const Particles& particles);
