@@ -12,6 +12,7 @@ endif()
 option(TDEM_BUILD_TESTS "Build the test suite" ON)
 option(TDEM_BUILD_BENCH "Build the Google Benchmark kernels" ON)
 option(TDEM_NATIVE "Tune for the build machine (-march=native)" ON)
+option(TDEM_FUZZ "Build only the libFuzzer targets of the readers (clang; see fuzz/)" OFF)
 
 find_package(OpenMP REQUIRED)
 find_package(fmt REQUIRED)
@@ -24,6 +25,13 @@ target_compile_options(tdem_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                                                -Wno-sign-conversion)
 if(TDEM_NATIVE)
     add_compile_options(-march=native)
+endif()
+
+# A fuzz build is its own configuration (preset `fuzz`, scripts/fuzz): the readers' sources
+# instrumented for libFuzzer, nothing else.
+if(TDEM_FUZZ)
+    add_subdirectory(fuzz)
+    return()
 endif()
 
 # Sources are found by folder so that adding a file needs no edit here; the folders are the

@@ -1,0 +1,8 @@
+// The Yade text reader (io/ParticleFile.hpp).
+#include "Fuzzing.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    tdem::fuzz::fuzzParticleText(tdem::fuzz::asFormat(
+        tdem::fuzz::asText(data, size), tdem::ParticleFileFormat::YadeText, "#format x_y_z_r"));
+    return 0;
+}
