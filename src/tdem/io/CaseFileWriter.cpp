@@ -15,7 +15,7 @@ std::string quoted(std::string_view text) {
         if (c == '"' || c == '\\') {
             out += '\\';
             out += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
+        } else if (static_cast<unsigned char>(c) < 0x20 || c == '\x7F') { // TOML: escape DEL too
             out += fmt::format("\\u{:04X}", static_cast<unsigned>(c));
         } else {
             out += c;

@@ -333,6 +333,14 @@ beta = 0.899
     EXPECT_EQ(toToml(again), printed);
 }
 
+// Found by fuzz/CaseFileFuzzer.cpp: TOML allows no raw control characters in a string, DEL
+// (U+007F) included, so the printed form must escape them all.
+TEST(CaseFile, PrintedStringsWithControlCharactersReadBack) {
+    const CaseConfig c = parseCaseString("[output]\ndir = \"a\\u007F\\u0001\\t\\\"b\"\n");
+    EXPECT_EQ(c.output.dir.string(), "a\x7F\x01\t\"b");
+    EXPECT_EQ(parseCaseString(toToml(c)).output.dir, c.output.dir);
+}
+
 TEST(CaseFile, DocsListEveryKeyOfEverySection) {
     // docs/case-file.md has a "### `[section]`" heading per section and a "| `key` |" table row
     // per key: the reader and the documentation must name the same keys. [wall_material] has
