@@ -277,9 +277,10 @@ void writePayload(ByteWriter& out, const CheckpointHeader& header, const DemSolv
     out.tag("END.");
 }
 
-/// row_start-style offsets: n + 1 entries from 0, ascending, ending at `total`.
+/// row_start-style offsets: n + 1 entries from 0, ascending, ending at `total`. (n + 1 is 0 for a
+/// particle count of 2^64 - 1: the emptiness test keeps front() off an empty array.)
 bool validOffsets(const std::vector<std::uint32_t>& start, std::uint64_t n, std::size_t total) {
-    if (start.size() != n + 1 || start.front() != 0 || start.back() != total) {
+    if (start.empty() || start.size() != n + 1 || start.front() != 0 || start.back() != total) {
         return false;
     }
     return std::is_sorted(start.begin(), start.end());
