@@ -41,11 +41,24 @@ std::string_view trimBlanks(std::string_view text) noexcept {
     return text;
 }
 
-std::optional<double> parseDouble(std::string_view text) noexcept {
+namespace {
+
+/// `text` without blanks and one leading '+', or empty if a sign follows that '+' ("+-1").
+std::string_view withoutPlus(std::string_view text) noexcept {
     text = trimBlanks(text);
     if (!text.empty() && text.front() == '+') {
         text.remove_prefix(1);
+        if (!text.empty() && (text.front() == '-' || text.front() == '+')) {
+            return {};
+        }
     }
+    return text;
+}
+
+} // namespace
+
+std::optional<double> parseDouble(std::string_view text) noexcept {
+    text = withoutPlus(text);
     if (text.empty()) {
         return std::nullopt;
     }
@@ -58,10 +71,7 @@ std::optional<double> parseDouble(std::string_view text) noexcept {
 }
 
 std::optional<long long> parseInteger(std::string_view text) noexcept {
-    text = trimBlanks(text);
-    if (!text.empty() && text.front() == '+') {
-        text.remove_prefix(1);
-    }
+    text = withoutPlus(text);
     long long value = 0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
