@@ -3,6 +3,8 @@
 #include "tdem/core/Error.hpp"
 #include "tdem/io/AtomicFile.hpp"
 #include "tdem/io/Numbers.hpp"
+#include "tdem/neighbor/CellGrid.hpp"
+#include "tdem/solver/HealthCheck.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -228,6 +230,11 @@ public:
                 fail(fmt::format("expected a {} > 0 [m], got {}",
                                  f == Field::Radius ? "radius" : "diameter", fields[c]));
             }
+            // Half the smallest double is 0: such a diameter would give a sphere of radius 0.
+            if (f == Field::Diameter && !(0.5 * *value > 0.0)) {
+                fail(fmt::format("expected a diameter > 0 [m] with a radius > 0, got {}",
+                                 fields[c]));
+            }
             // 0 K is how tdem writes a temperature that was never set (before any heat stage).
             if (f == Field::Temperature && *value < 0.0) {
                 fail(fmt::format("expected an absolute temperature >= 0 [K], got {}", fields[c]));
@@ -247,6 +254,50 @@ public:
         p.id[k] = id;
         p.velocity[k] = {v(Field::Vx), v(Field::Vy), v(Field::Vz)};
         p.angular_velocity[k] = {v(Field::Wx), v(Field::Wy), v(Field::Wz)};
+        m_lines.push_back(line.number);
+    }
+
+    /// Checks the bed as a whole, once every row is in: its extent, and that no two spheres
+    /// overlap by more than the run's health check allows (HealthLimits::max_relative_overlap of
+    /// the smaller radius). Such a bed, e.g. a sphere listed twice under two ids, would be
+    /// stopped at the run's first check, after the run had started writing its output.
+    void finish() const {
+        const Particles& p = m_out.particles;
+        Vec3 lo = p.position.front();
+        Vec3 hi = lo;
+        double max_radius = 0.0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            lo = {std::min(lo.x, p.position[i].x), std::min(lo.y, p.position[i].y),
+                  std::min(lo.z, p.position[i].z)};
+            hi = {std::max(hi.x, p.position[i].x), std::max(hi.y, p.position[i].y),
+                  std::max(hi.z, p.position[i].z)};
+            max_radius = std::max(max_radius, p.radius[i]);
+        }
+        const Vec3 extent = hi - lo;
+        if (!isFinite(extent) || !std::isfinite(2.0 * max_radius)) {
+            throw Error(ErrorContext{m_source, 0, ""},
+                        fmt::format("the bed spans from ({}, {}, {}) to ({}, {}, {}) m with "
+                                    "radii up to {} m: more than a double can hold",
+                                    lo.x, lo.y, lo.z, hi.x, hi.y, hi.z, max_radius));
+        }
+        const double limit = HealthLimits{}.max_relative_overlap;
+        CellGrid grid;
+        grid.build(p.position, 2.0 * max_radius);
+        for (std::uint32_t i = 0; i < p.size(); ++i) {
+            grid.forEachCandidate(i, [&](std::uint32_t j) {
+                const double smaller = std::min(p.radius[i], p.radius[j]);
+                const double overlap =
+                    p.radius[i] + p.radius[j] - norm(p.position[i] - p.position[j]);
+                if (j > i && overlap > limit * smaller) {
+                    throw Error(ErrorContext{m_source, m_lines[j], ""},
+                                fmt::format("particles {} (line {}) and {} overlap by {:.3g}% of "
+                                            "the smaller radius; a bed may overlap by at most "
+                                            "{:.3g}% (the run's health check)",
+                                            p.id[i], m_lines[i], p.id[j], 100.0 * overlap / smaller,
+                                            100.0 * limit));
+                }
+            });
+        }
     }
 
 private:
@@ -254,6 +305,7 @@ private:
     const std::string& m_source;
     ParticleFileContents& m_out;
     std::unordered_map<std::uint32_t, int> m_id_lines;
+    std::vector<int> m_lines; ///< the line of each particle
 };
 
 [[noreturn]] void noParticles(const std::string& source, int line) {
@@ -290,6 +342,7 @@ ParticleFileContents parseColumns(const std::vector<Line>& lines, const std::str
     if (out.particles.empty()) {
         noParticles(source, lines.back().number);
     }
+    reader.finish();
     return out;
 }
 
@@ -394,6 +447,7 @@ ParticleFileContents parseDump(const std::vector<Line>& lines, const std::string
                     reader.add(lines[k], splitFields(lines[k].text, false));
                 }
             }
+            reader.finish();
             return out;
         } else {
             fail(line.number, fmt::format("expected 'ITEM: NUMBER OF ATOMS', 'ITEM: BOX BOUNDS' "

@@ -59,8 +59,10 @@ struct ParticleFileContents {
 /// Reads a CSV file, LIGGGHTS/LAMMPS text dump or Yade text file. Throws tdem::Error naming the
 /// file, line, column and what is wrong: missing or unknown columns, a wrong number of fields, text
 /// that is not a number, NaN/inf, a radius <= 0, a temperature < 0 (0 K means not set), duplicate
-/// ids, a declared atom count that does not match the rows, a truncated file, or no particles at
-/// all.
+/// ids, a declared atom count that does not match the rows, a truncated file, no particles at
+/// all, two spheres overlapping by more than the run's health check allows (25% of the smaller
+/// radius, HealthLimits::max_relative_overlap; e.g. one sphere listed twice), or a bed whose
+/// extent overflows a double.
 ParticleFileContents readParticleFile(const std::filesystem::path& file);
 
 /// As readParticleFile, from text; `source_name` names it in errors.

@@ -34,6 +34,10 @@ void CellGrid::build(std::span<const Vec3> points, double cell_size) {
                                        std::abs(hi.x), std::abs(hi.y), std::abs(hi.z)});
     double size = cell_size * (1.0 + 4.0 * eps) + 8.0 * eps * magnitude;
     const Vec3 extent = hi - lo;
+    if (!isFinite(extent)) {
+        // Coordinates near +-1.8e308 apart: no cell size would ever fit the loop below.
+        throw Error("cell grid: the particle positions span more than the largest double");
+    }
     for (;;) {
         const double cells = std::floor(extent.x / size + 1.0) * std::floor(extent.y / size + 1.0) *
                              std::floor(extent.z / size + 1.0);

@@ -23,14 +23,17 @@ bool sameBits(const Vec3& a, const Vec3& b) {
 }
 
 /// A bed whose numbers use every bit: positions near 0.1 m, pairs overlapping by ~1e-8 m,
-/// velocities and temperatures of full-precision random doubles, ids out of order.
+/// velocities and temperatures of full-precision random doubles, ids out of order. The pairs sit
+/// on a 10 mm lattice, jittered by up to 0.5 mm, so that only partners touch (a reader refuses
+/// spheres that overlap more than a real bed's).
 Particles awkwardBed() {
     std::mt19937_64 rng(42);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
     Particles p;
     const double radius = 0.002;
     for (int k = 0; k < 100; ++k) {
-        const Vec3 centre{0.1 + 0.01 * unit(rng), 0.1 + 0.01 * unit(rng), 0.1 + 0.01 * unit(rng)};
+        const Vec3 site{0.08 + 0.01 * (k % 5), 0.08 + 0.01 * (k / 5 % 5), 0.08 + 0.01 * (k / 25)};
+        const Vec3 centre = site + 5e-4 * Vec3{unit(rng), unit(rng), unit(rng)};
         const double radius_a = radius * (1.0 + 1e-3 * unit(rng));
         const double radius_b = radius * (1.0 + 1e-3 * unit(rng));
         // The partner touches with an overlap of 1e-8 m along x.
