@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <fmt/core.h>
 #include <string>
 
@@ -86,6 +87,11 @@ int main(int argc, char** argv) {
         tdem::runCase(config, options);
         return 0;
     } catch (const tdem::Error& e) {
+        fmt::print(stderr, "tdem: error: {}\n", e.what());
+        return 1;
+    } catch (const std::filesystem::filesystem_error& e) {
+        // A folder the run cannot create or list, e.g. an output folder below a regular file:
+        // the message names the operation, the reason and the path.
         fmt::print(stderr, "tdem: error: {}\n", e.what());
         return 1;
     } catch (const std::exception& e) {
