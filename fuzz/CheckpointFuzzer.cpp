@@ -1,36 +1,46 @@
 // The checkpoint reader (io/Checkpoint.hpp, readCheckpointHeader), which reads a file: each input
-// is written to a scratch file first.
+// is written to a file in memory first.
 #include "Fuzzing.hpp"
 #include "tdem/io/Checkpoint.hpp"
 
 #include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <string>
+#include <sys/mman.h>
 #include <unistd.h>
 
 namespace {
 
-const std::filesystem::path& scratchFile() {
-    static const std::filesystem::path path = [] {
-        std::filesystem::path file = std::filesystem::temp_directory_path() /
-                                     ("tdem-fuzz-" + std::to_string(::getpid()) + ".tdemckpt");
-        std::atexit([] { std::filesystem::remove(scratchFile()); });
-        return file;
-    }();
-    return path;
-}
-
-void readAsCheckpoint(std::string_view bytes) {
-    {
-        std::ofstream out(scratchFile(), std::ios::binary | std::ios::trunc);
-        out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-        if (!out) {
-            std::fprintf(stderr, "cannot write the scratch file %s\n", scratchFile().c_str());
+/// A file in memory (memfd) with a path: no scratch file is left on disk when libFuzzer ends
+/// the process without running destructors.
+class MemoryFile {
+public:
+    MemoryFile() : m_fd(::memfd_create("tdem-fuzz-checkpoint", 0)) {
+        if (m_fd < 0) {
+            std::perror("memfd_create");
+            std::exit(2);
+        }
+        m_path = "/proc/self/fd/" + std::to_string(m_fd);
+    }
+    void write(std::string_view bytes) const {
+        const auto size = static_cast<ssize_t>(bytes.size());
+        if (::ftruncate(m_fd, 0) != 0 || ::pwrite(m_fd, bytes.data(), bytes.size(), 0) != size) {
+            std::perror("writing the memory file");
             std::exit(2);
         }
     }
+    const std::filesystem::path& path() const noexcept { return m_path; }
+
+private:
+    int m_fd;
+    std::filesystem::path m_path;
+};
+
+void readAsCheckpoint(std::string_view bytes) {
+    static const MemoryFile file;
+    file.write(bytes);
     try {
-        tdem::readCheckpointHeader(scratchFile());
+        tdem::readCheckpointHeader(file.path());
     } catch (const tdem::Error&) {
     }
 }
