@@ -40,13 +40,6 @@ if(TDEM_FUZZ)
     return()
 endif()
 
-# A fuzz build is its own configuration (preset `fuzz`, scripts/fuzz): the readers' sources
-# instrumented for libFuzzer, nothing else.
-if(TDEM_FUZZ)
-    add_subdirectory(fuzz)
-    return()
-endif()
-
 # Sources are found by folder so that adding a file needs no edit here; the folders are the
 # architecture (see ARCHITECTURE.md).
 file(GLOB_RECURSE TDEM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tdem/*.cpp)
