@@ -35,6 +35,9 @@ DemSolver::DemSolver(Particles& particles, Walls& walls, std::vector<Material> m
     }
     m_particles.setDerived(m_materials);
     m_parallel = m_particles.size() >= m_settings.parallel_threshold;
+    // Materials never change during a run (a permutation moves them with their particles).
+    m_one_material = std::all_of(m_particles.material.begin(), m_particles.material.end(),
+                                 [](std::uint16_t m) { return m == 0; });
     if (m_settings.skin <= 0.0) {
         const auto smallest = std::min_element(particles.radius.begin(), particles.radius.end());
         m_settings.skin = smallest == particles.radius.end() ? 1e-3 : 0.05 * *smallest;
@@ -168,15 +171,13 @@ void DemSolver::computeForces() {
                                  list.history.data(),      m_entry_force.data(),
                                  m_entry_torque_axis.data()};
     const std::size_t pair_entries = list.pairEntries();
-    const bool one_material = std::all_of(p.material.begin(), p.material.end(),
-                                          [](std::uint16_t m) { return m == 0; });
     // Equal shares of the entries per thread (the loop is uniform: every entry costs the same).
 #pragma omp parallel if (m_parallel)
     {
         const auto threads = static_cast<std::size_t>(omp_get_num_threads());
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
         pairForces(arrays, m_table, dt, pair_entries * t / threads,
-                   pair_entries * (t + 1) / threads, one_material);
+                   pair_entries * (t + 1) / threads, m_one_material);
     }
 
     // Gather in a fixed order per particle: own row, then incoming entries, both ascending. (A

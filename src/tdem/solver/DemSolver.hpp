@@ -123,6 +123,7 @@ private:
     std::uint64_t m_steps = 0;
     std::function<void()> m_after_step;
     bool m_parallel = false;
+    bool m_one_material = false; ///< every particle of material 0: the vectorised pair loop
     // Per pair entry, recomputed every step: the force on i and n x F_t. Both bodies' torques
     // are -R n x F_t (lever -R_i n on i, +R_j n on j with the force reversed).
     std::vector<Vec3> m_entry_force;
