@@ -4,9 +4,11 @@
 #include "tdem/core/Error.hpp"
 #include "tdem/solver/PairForceKernel.hpp"
 
+#include <fmt/format.h>
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -28,6 +30,10 @@ DemSolver::DemSolver(Particles& particles, Walls& walls, std::vector<Material> m
     if (!(m_settings.dt > 0.0) || !std::isfinite(m_settings.dt)) {
         throw Error("DEM: the time step must be positive and finite");
     }
+    if (m_walls.size() > kMaxWalls) {
+        throw Error(fmt::format("DEM: {} walls, at most {} are supported", m_walls.size(),
+                                kMaxWalls));
+    }
     for (const Wall& wall : m_walls.walls) {
         if (wall.material >= m_materials.size()) {
             throw Error("DEM: wall '" + wall.name + "' uses an undefined material");
@@ -47,7 +53,7 @@ DemSolver::DemSolver(Particles& particles, Walls& walls, std::vector<Material> m
 
 void DemSolver::refresh() {
     rebuildNeighbors();
-    computeForces();
+    forcePass(false, false);
 }
 
 void DemSolver::rebuildNeighbors() {
@@ -141,90 +147,183 @@ void DemSolver::step() {
     if (!known || m_neighbors.needsRebuild(std::sqrt(max_move2), m_walls)) {
         rebuildNeighbors();
     }
-    computeForces();
-    kick(half_dt);
+    forcePass(true, m_conduction && m_steps % m_conduction->everyNSteps() == 0);
     if (m_after_step) {
         m_after_step();
     }
 }
 
-void DemSolver::kick(double half_dt) noexcept {
-    const std::size_t n = m_particles.localCount();
-#pragma omp parallel for schedule(static) if (m_parallel)
-    for (std::size_t i = 0; i < n; ++i) {
-        kickOne(i, half_dt);
+void DemSolver::enableConduction(ContactConduction conduction) {
+    if (conduction.walls().size() != m_walls.size()) {
+        throw Error(fmt::format("conduction in the contact pass: thermal conditions for {} walls, "
+                                "but the solver has {}",
+                                conduction.walls().size(), m_walls.size()));
     }
+    if (conduction.materialCount() != m_materials.size()) {
+        throw Error(fmt::format("conduction in the contact pass: coefficients for {} materials, "
+                                "but the solver has {}",
+                                conduction.materialCount(), m_materials.size()));
+    }
+    m_conduction.emplace(std::move(conduction));
 }
 
-void DemSolver::computeForces() {
+void DemSolver::forcePass(bool kick, bool heat) {
     Particles& p = m_particles;
     NeighborList& list = m_neighbors;
     const std::size_t n = p.size();
     const double dt = m_settings.dt;
-    m_entry_force.resize(list.pairEntries());
-    m_entry_torque_axis.resize(list.pairEntries());
-
+    const std::size_t pair_entries = list.pairEntries();
+    m_entry_force.resize(pair_entries);
+    m_entry_torque_axis.resize(pair_entries);
+    m_wall_entry_force.resize(m_walls.size());
+    for (std::size_t w = 0; w < m_walls.size(); ++w) {
+        m_wall_entry_force[w].resize(list.walls[w].particle.size());
+    }
+    PairConductionArrays conduction;
+    if (heat) {
+        m_entry_conductance.resize(pair_entries);
+        m_conductance_sum.resize(n);
+        m_wall_entry_heat.resize(m_walls.size());
+        for (std::size_t w = 0; w < m_walls.size(); ++w) {
+            m_wall_entry_heat[w].resize(list.walls[w].particle.size());
+        }
+        conduction = {m_conduction->radiusFactor(), m_conduction->pairCoefficients(),
+                      m_conduction->materialCount(), m_entry_conductance.data()};
+    }
     const PairForceArrays arrays{p.position.data(),        p.velocity.data(),
                                  p.angular_velocity.data(), p.radius.data(),
                                  p.mass.data(),            p.material.data(),
                                  list.owners().data(),     list.neighbor.data(),
                                  list.history.data(),      m_entry_force.data(),
                                  m_entry_torque_axis.data()};
-    const std::size_t pair_entries = list.pairEntries();
-    // Equal shares of the entries per thread (the loop is uniform: every entry costs the same).
+    const double heat_dt = heat ? static_cast<double>(m_conduction->everyNSteps()) * dt : 0.0;
+    m_thread_heat_ratio.assign(static_cast<std::size_t>(m_parallel ? omp_get_max_threads() : 1),
+                               0.0);
 #pragma omp parallel if (m_parallel)
     {
         const auto threads = static_cast<std::size_t>(omp_get_num_threads());
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
-        pairForces(arrays, m_table, dt, pair_entries * t / threads,
+        // Equal shares of the entries (every entry costs the same), then of the particles.
+        pairForces(arrays, conduction, m_table, dt, pair_entries * t / threads,
                    pair_entries * (t + 1) / threads, m_one_material);
-    }
-
-    // Gather in a fixed order per particle: own row, then incoming entries, both ascending. (A
-    // block: the walls below add to p.force through the vector, not this restrict pointer.)
-    {
-        const std::uint32_t* __restrict row_start = list.row_start.data();
-        const double* __restrict radius = p.radius.data();
-        const Vec3* __restrict entry_force = m_entry_force.data();
-        const Vec3* __restrict entry_axis = m_entry_torque_axis.data();
-        const std::uint32_t* __restrict incoming_start = list.incoming_start.data();
-        const std::uint32_t* __restrict incoming_entry = list.incoming_entry.data();
-        Vec3* __restrict force_out = p.force.data();
-        Vec3* __restrict torque_out = p.torque.data();
-#pragma omp parallel for schedule(static) if (m_parallel)
-        for (std::size_t i = 0; i < n; ++i) {
-            Vec3 force;
-            Vec3 axis;
-            for (std::uint32_t e = row_start[i]; e < row_start[i + 1]; ++e) {
-                force += entry_force[e];
-                axis += entry_axis[e];
+#pragma omp barrier
+        const std::size_t begin = n * t / threads;
+        const std::size_t end = n * (t + 1) / threads;
+        if (heat) {
+            gatherRange<true>(begin, end, kick, m_thread_heat_ratio[t]);
+        } else {
+            gatherRange<false>(begin, end, kick, m_thread_heat_ratio[t]);
+        }
+        if (heat) {
+            // Neighbours' temperatures were read above: update only when all threads are done.
+#pragma omp barrier
+            const double ratio =
+                *std::max_element(m_thread_heat_ratio.begin(), m_thread_heat_ratio.end());
+            if (ratio <= 1.0) {
+                double* __restrict temperature = p.temperature.data();
+                const double* __restrict heat_flow = p.heat_flow.data();
+                const double* __restrict capacity = p.heat_capacity.data();
+                for (std::size_t i = begin; i < end; ++i) {
+                    temperature[i] += heat_dt * heat_flow[i] / capacity[i];
+                }
             }
-            for (std::uint32_t k = incoming_start[i]; k < incoming_start[i + 1]; ++k) {
-                const std::uint32_t e = incoming_entry[k];
-                force -= entry_force[e];
-                axis += entry_axis[e];
-            }
-            force_out[i] = force;
-            torque_out[i] = axis * (-radius[i]);
         }
     }
 
+    // The walls' totals, serial in entry order (a wall layer: ~1000 entries).
     for (std::size_t w = 0; w < m_walls.size(); ++w) {
-        Wall& wall = m_walls.walls[w];
+        Vec3 wall_force;
+        for (const Vec3& f : m_wall_entry_force[w]) {
+            wall_force -= f;
+        }
+        m_walls.walls[w].force = wall_force;
+    }
+    if (heat) {
+        finishHeatStep(heat_dt,
+                       *std::max_element(m_thread_heat_ratio.begin(), m_thread_heat_ratio.end()));
+    }
+}
+
+template <bool kHeat>
+void DemSolver::gatherRange(std::size_t begin, std::size_t end, bool kick,
+                            double& heat_ratio) noexcept {
+    Particles& p = m_particles;
+    NeighborList& list = m_neighbors;
+    const double dt = m_settings.dt;
+    const std::uint32_t* __restrict row_start = list.row_start.data();
+    const std::uint32_t* __restrict neighbor = list.neighbor.data();
+    const std::uint32_t* __restrict owner = list.owners().data();
+    const std::uint32_t* __restrict incoming_start = list.incoming_start.data();
+    const std::uint32_t* __restrict incoming_entry = list.incoming_entry.data();
+    const Vec3* __restrict entry_force = m_entry_force.data();
+    const Vec3* __restrict entry_axis = m_entry_torque_axis.data();
+    const double* __restrict entry_k = m_entry_conductance.data();
+    const double* __restrict radius = p.radius.data();
+    const double* __restrict temperature = p.temperature.data();
+    const double* __restrict source = p.heat_source.data();
+    Vec3* __restrict force_out = p.force.data();
+    Vec3* __restrict torque_out = p.torque.data();
+    double* __restrict heat_out = p.heat_flow.data();
+    double* __restrict conductance_out = m_conductance_sum.data();
+
+    // Pairs in a fixed order: own row, then incoming entries, both ascending.
+    for (std::size_t i = begin; i < end; ++i) {
+        Vec3 force;
+        Vec3 axis;
+        double heat_in = 0.0;
+        double conductance = 0.0;
+        const double ti = kHeat ? temperature[i] : 0.0;
+        for (std::uint32_t e = row_start[i]; e < row_start[i + 1]; ++e) {
+            force += entry_force[e];
+            axis += entry_axis[e];
+            if constexpr (kHeat) {
+                heat_in += entry_k[e] * (temperature[neighbor[e]] - ti);
+                conductance += entry_k[e];
+            }
+        }
+        for (std::uint32_t k = incoming_start[i]; k < incoming_start[i + 1]; ++k) {
+            const std::uint32_t e = incoming_entry[k];
+            force -= entry_force[e];
+            axis += entry_axis[e];
+            if constexpr (kHeat) {
+                heat_in += entry_k[e] * (temperature[owner[e]] - ti);
+                conductance += entry_k[e];
+            }
+        }
+        force_out[i] = force;
+        torque_out[i] = axis * (-radius[i]);
+        if constexpr (kHeat) {
+            heat_out[i] = heat_in + source[i];
+            conductance_out[i] = conductance;
+        }
+    }
+
+    // Then the walls, in wall order. Each wall's entries are ascending by particle, so this
+    // thread's particles are one run of them.
+    for (std::size_t w = 0; w < m_walls.size(); ++w) {
+        const Wall& wall = m_walls.walls[w];
         NeighborList::WallEntries& entries = list.walls[w];
-        const std::size_t count = entries.particle.size();
-        m_wall_entry_force.resize(count);
-        // A particle appears at most once per wall, so the update of p.force is race-free.
-#pragma omp parallel for schedule(static) if (m_parallel && count >= 256)
-        for (std::size_t k = 0; k < count; ++k) {
-            const std::uint32_t i = entries.particle[k];
-            const WallContactGeometry g = wall.contact(p.position[i], p.radius[i]);
+        const auto first = std::lower_bound(entries.particle.begin(), entries.particle.end(),
+                                            static_cast<std::uint32_t>(begin));
+        const auto last =
+            std::lower_bound(first, entries.particle.end(), static_cast<std::uint32_t>(end));
+        Vec3* __restrict wall_force = m_wall_entry_force[w].data();
+        double* __restrict wall_heat = kHeat ? m_wall_entry_heat[w].data() : nullptr;
+        const WallThermalCondition condition =
+            kHeat ? m_conduction->walls()[w] : WallThermalCondition::adiabatic();
+        for (auto it = first; it != last; ++it) {
+            const auto k = static_cast<std::size_t>(it - entries.particle.begin());
+            const std::uint32_t i = *it;
+            const double ri = radius[i];
+            const WallContactGeometry g = wall.contact(p.position[i], ri);
             if (g.overlap <= 0.0) {
                 entries.history[k] = TangentialHistory{};
-                m_wall_entry_force[k] = Vec3{};
+                wall_force[k] = Vec3{};
+                if constexpr (kHeat) {
+                    wall_heat[k] = 0.0;
+                }
                 continue;
             }
-            const double ri = p.radius[i];
             const ContactKinematics kin{g.normal, g.overlap,
                                         contactVelocity(p.velocity[i], g.contact_velocity,
                                                         p.angular_velocity[i], Vec3{}, ri, 0.0,
@@ -232,16 +331,60 @@ void DemSolver::computeForces() {
                                         ri, p.mass[i]};
             const ContactForce c = hertzMindlin(m_table.constants(p.material[i], wall.material),
                                                 kin, std::sqrt(ri), dt, entries.history[k]);
-            p.force[i] += c.force;
-            p.torque[i] -= cross(g.normal, c.tangential) * ri;
-            m_wall_entry_force[k] = c.force;
+            force_out[i] += c.force;
+            torque_out[i] -= cross(g.normal, c.tangential) * ri;
+            wall_force[k] = c.force;
+            if constexpr (kHeat) {
+                double flow = 0.0;
+                if (condition.isothermal) {
+                    // A wall is a body of infinite radius: R* = R_i.
+                    const double k_wall =
+                        m_conduction->wallCoefficient(p.material[i]) *
+                        std::sqrt(m_conduction->radiusFactor() * ri * g.overlap);
+                    flow = k_wall * (condition.temperature - temperature[i]);
+                    conductance_out[i] += k_wall;
+                }
+                heat_out[i] += flow;
+                wall_heat[k] = flow;
+            }
         }
-        Vec3 wall_force;
-        for (std::size_t k = 0; k < count; ++k) {
-            wall_force -= m_wall_entry_force[k];
-        }
-        wall.force = wall_force;
     }
+
+    if constexpr (kHeat) {
+        const double heat_dt = static_cast<double>(m_conduction->everyNSteps()) * dt;
+        const double* __restrict capacity = p.heat_capacity.data();
+        for (std::size_t i = begin; i < end; ++i) {
+            heat_ratio = std::max(heat_ratio, heat_dt * conductance_out[i] / capacity[i]);
+        }
+    }
+    if (kick) {
+        const std::size_t kick_end = std::min(end, p.localCount());
+        for (std::size_t i = begin; i < kick_end; ++i) {
+            kickOne(i, 0.5 * dt);
+        }
+    }
+}
+
+void DemSolver::finishHeatStep(double heat_dt, double heat_ratio) {
+    const Particles& p = m_particles;
+    if (!(heat_ratio <= 1.0)) {
+        throw Error(fmt::format(
+            "explicit heat step in the contact pass: dt = {:.6g} s ({} mechanical steps) exceeds "
+            "the stability bound min_i C_i / sum_j k_ij = {:.6g} s; conduct every fewer steps "
+            "(heat.every_n_steps) or use an implicit heat solver",
+            heat_dt, m_conduction->everyNSteps(), heat_dt / heat_ratio));
+    }
+    m_wall_heat_flow.assign(m_walls.size(), 0.0);
+    for (std::size_t w = 0; w < m_walls.size(); ++w) {
+        for (const double flow : m_wall_entry_heat[w]) {
+            m_wall_heat_flow[w] += flow;
+        }
+    }
+    double sources = 0.0;
+    for (std::size_t i = 0; i < p.localCount(); ++i) {
+        sources += p.heat_source[i];
+    }
+    m_conduction->book(m_wall_heat_flow, sources, heat_dt);
 }
 
 void DemSolver::contacts(PairContacts& pairs, WallContacts& wall_contacts) const {
@@ -327,9 +470,16 @@ double DemSolver::maxRelativeOverlap() const {
 namespace tdem {
 
 std::size_t DemSolver::memoryBytes() const noexcept {
-    const auto bytes = [](const std::vector<Vec3>& v) { return v.capacity() * sizeof(Vec3); };
-    return bytes(m_entry_force) + bytes(m_entry_torque_axis) + bytes(m_wall_entry_force) +
-           m_neighbors.memoryBytes();
+    const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+    std::size_t walls = 0;
+    for (std::size_t w = 0; w < m_wall_entry_force.size(); ++w) {
+        walls += bytes(m_wall_entry_force[w]);
+    }
+    for (std::size_t w = 0; w < m_wall_entry_heat.size(); ++w) {
+        walls += bytes(m_wall_entry_heat[w]);
+    }
+    return bytes(m_entry_force) + bytes(m_entry_torque_axis) + bytes(m_entry_conductance) +
+           walls + m_neighbors.memoryBytes();
 }
 
 } // namespace tdem

@@ -6,9 +6,11 @@
 #include "tdem/core/Particles.hpp"
 #include "tdem/geometry/Wall.hpp"
 #include "tdem/neighbor/NeighborList.hpp"
+#include "tdem/solver/ContactConduction.hpp"
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -45,11 +47,17 @@ double rayleighTime(const Particles& particles, std::span<const Material> materi
 ///   3. rebuild the neighbour list if a particle moved more than skin/2 (history carried)
 ///   4. forces: each listed pair's Hertz-Mindlin force into a per-entry array (parallel), then
 ///      per particle the sum over its entries in a fixed order (parallel, thread-count
-///      independent), then walls one by one, then gravity
-///   5. v += dt/2 a, w += dt/2 alpha           (second half kick)
+///      independent), then its wall contacts in wall order, then gravity
+///   5. v += dt/2 a, w += dt/2 alpha           (second half kick, in the same pass as 4's sums)
+///   6. with conduction enabled, on every every_n_steps-th step: the heat flows, summed in 4's
+///      pass from conductances the pair loop wrote beside the forces, advance T (explicit Euler)
+/// Steps 1-2 are one parallel region, 4-6 another: two fork/joins per step.
 /// The contact force is evaluated with the half-step velocity (as LIGGGHTS and LAMMPS do).
 class DemSolver {
 public:
+    /// The contact pass keeps a cursor per wall on the stack.
+    static constexpr std::size_t kMaxWalls = 8;
+
     DemSolver(Particles& particles, Walls& walls, std::vector<Material> materials,
               DemSettings settings);
 
@@ -91,6 +99,14 @@ public:
     /// renumber the particles (sort_interval); `id` stays the identity.
     void refresh();
 
+    /// Conducts heat through the contacts inside the contact pass from the next step on (see
+    /// ContactConduction; `conduction` was made for this solver's materials and walls).
+    void enableConduction(ContactConduction conduction);
+    /// The conduction enabled, with its heat books; null when none.
+    const ContactConduction* conduction() const noexcept {
+        return m_conduction ? &*m_conduction : nullptr;
+    }
+
     /// Called at the end of every step (e.g. coupled heat every n steps); empty: nothing.
     void setAfterStep(std::function<void()> hook) { m_after_step = std::move(hook); }
     /// Puts back a saved clock and neighbour list (checkpoints) without recomputing anything: the
@@ -104,8 +120,13 @@ public:
 
 private:
     void rebuildNeighbors();
-    void computeForces();
-    void kick(double half_dt) noexcept;
+    /// Steps 4-6 of step() (`kick`: 5; `heat`: 6); refresh() computes forces only.
+    void forcePass(bool kick, bool heat);
+    /// The sums of forcePass() for particles [begin, end), on one thread.
+    template <bool kHeat>
+    void gatherRange(std::size_t begin, std::size_t end, bool kick, double& heat_ratio) noexcept;
+    /// Throws when the last heat pass's largest dt sum_j k_ij / C_i exceeded 1; books it else.
+    void finishHeatStep(double heat_dt, double heat_ratio);
     /// v += dt/2 (F/m + g), w += dt/2 T/I for particle i: the one kick formula.
     void kickOne(std::size_t i, double half_dt) noexcept {
         Particles& p = m_particles;
@@ -128,7 +149,13 @@ private:
     // are -R n x F_t (lever -R_i n on i, +R_j n on j with the force reversed).
     std::vector<Vec3> m_entry_force;
     std::vector<Vec3> m_entry_torque_axis;
-    std::vector<Vec3> m_wall_entry_force; ///< scratch for one wall's entries
+    std::vector<std::vector<Vec3>> m_wall_entry_force; ///< per wall entry, for the wall's total
+    std::optional<ContactConduction> m_conduction;
+    std::vector<double> m_entry_conductance;            ///< per pair entry [W/K]
+    std::vector<double> m_conductance_sum;              ///< per particle, sum_j k_ij [W/K]
+    std::vector<std::vector<double>> m_wall_entry_heat; ///< per wall entry, into the bed [W]
+    std::vector<double> m_wall_heat_flow;
+    std::vector<double> m_thread_heat_ratio;
 
 public:
     /// Heap bytes of the solver's per-entry arrays and its neighbour list (not the particles),

@@ -28,13 +28,24 @@ struct PairForceArrays {
     Vec3* __restrict entry_axis;  ///< n x F_t; the torque on a sphere is -R times this
 };
 
+/// What the pair loop needs to also write each entry's thermal conductance (ContactConduction):
+/// k = g sqrt(radius_factor R* delta), g from a material-pair table (`materials` wide).
+struct PairConductionArrays {
+    double radius_factor = 0.0;
+    const double* __restrict coefficient = nullptr; ///< g per material pair
+    std::size_t materials = 0;
+    double* __restrict entry_conductance = nullptr; ///< [W/K], 0 where the spheres are apart
+};
+
 namespace detail {
 
 /// The loop of pairForces(). `kOneMaterial`: every particle has material 0, so the pair's
 /// constants are loop-invariant (a per-entry lookup of a struct keeps GCC from vectorising).
-template <bool kOneMaterial>
-void pairForceLoop(const PairForceArrays& a, const ContactTable& table, double dt,
-                   std::size_t begin, std::size_t end) noexcept {
+/// `kHeat`: also each entry's conductance.
+template <bool kOneMaterial, bool kHeat>
+void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
+                   const ContactTable& table, double dt, std::size_t begin,
+                   std::size_t end) noexcept {
     const Vec3* __restrict x = a.position;
     const Vec3* __restrict v = a.velocity;
     const Vec3* __restrict spin = a.spin;
@@ -46,6 +57,11 @@ void pairForceLoop(const PairForceArrays& a, const ContactTable& table, double d
     TangentialHistory* __restrict history = a.history;
     Vec3* __restrict entry_force = a.entry_force;
     Vec3* __restrict entry_axis = a.entry_axis;
+    double* __restrict entry_conductance = heat.entry_conductance;
+    const double* __restrict coefficient = heat.coefficient;
+    const std::size_t materials = heat.materials;
+    const double sqrt_radius_factor = std::sqrt(heat.radius_factor);
+    const double single_coefficient = kHeat ? coefficient[0] : 0.0;
     const ContactConstants single = table.constants(0, 0);
     const Vec3 zero{};
 #pragma GCC ivdep
@@ -70,13 +86,23 @@ void pairForceLoop(const PairForceArrays& a, const ContactTable& table, double d
                                   contactVelocity(v[i], v[j], spin[i], spin[j], ri, rj, normal),
                                   r_eff, mi * mj * (distance * reach * q)};
         TangentialHistory h = history[e];
+        const double sqrt_r_eff = std::sqrt(r_eff);
         const ContactForce c =
             hertzMindlin(kOneMaterial ? single : table.constants(type[i], type[j]), k,
-                         std::sqrt(r_eff), dt, h);
+                         sqrt_r_eff, dt, h);
         history[e].spring_force = select(touching, h.spring_force, zero);
         history[e].overlap = touching ? h.overlap : 0.0;
         entry_force[e] = select(touching, c.force, zero);
         entry_axis[e] = select(touching, cross(normal, c.tangential), zero);
+        if constexpr (kHeat) {
+            // ConductanceGraph's contact radius a = sqrt(factor R* delta), from the square roots
+            // the force already took (the same to an ulp or two; NaN where apart, not selected).
+            const double g = kOneMaterial ? single_coefficient
+                                          : coefficient[type[i] * materials + type[j]];
+            const double contact_radius =
+                sqrt_radius_factor * sqrt_r_eff * std::sqrt(reach - distance);
+            entry_conductance[e] = touching ? g * contact_radius : 0.0;
+        }
     }
 }
 
@@ -88,13 +114,17 @@ void pairForceLoop(const PairForceArrays& a, const ContactTable& table, double d
 /// threads. The loop is flat over entries and branch-free (hertzMindlin selects rather than
 /// branches), so with one particle material it compiles to AVX-512 with gathers: eight entries
 /// per instruction, the same numbers as a scalar loop. `one_material`: all particles are of
-/// material 0.
-inline void pairForces(const PairForceArrays& a, const ContactTable& table, double dt,
-                       std::size_t begin, std::size_t end, bool one_material) noexcept {
+/// material 0. `heat`: with an entry_conductance array, also each entry's conductance.
+inline void pairForces(const PairForceArrays& a, const PairConductionArrays& heat,
+                       const ContactTable& table, double dt, std::size_t begin, std::size_t end,
+                       bool one_material) noexcept {
+    const bool with_heat = heat.entry_conductance != nullptr;
     if (one_material) {
-        detail::pairForceLoop<true>(a, table, dt, begin, end);
+        with_heat ? detail::pairForceLoop<true, true>(a, heat, table, dt, begin, end)
+                  : detail::pairForceLoop<true, false>(a, heat, table, dt, begin, end);
     } else {
-        detail::pairForceLoop<false>(a, table, dt, begin, end);
+        with_heat ? detail::pairForceLoop<false, true>(a, heat, table, dt, begin, end)
+                  : detail::pairForceLoop<false, false>(a, heat, table, dt, begin, end);
     }
 }
 

@@ -3,8 +3,7 @@
 #include "tdem/analysis/ContactStatistics.hpp"
 #include "tdem/core/Error.hpp"
 #include "tdem/solver/DemSolver.hpp"
-#include "tdem/solver/HeatSolver.hpp"
-#include "tdem/thermal/ConductanceGraph.hpp"
+#include "tdem/solver/ContactConduction.hpp"
 #include "tdem/workflow/DenseBed.hpp"
 
 #include <algorithm>
@@ -12,7 +11,6 @@
 #include <chrono>
 #include <fmt/format.h>
 #include <omp.h>
-#include <optional>
 
 namespace tdem {
 namespace {
@@ -37,9 +35,9 @@ std::size_t particleBytes(const Particles& p) {
     return bytes;
 }
 
-/// FNV-1a over the bit patterns of all coordinates, in particle order: equal exactly when the
-/// final positions are bit-identical.
-std::uint64_t positionChecksum(const Particles& p) {
+/// FNV-1a over the bit patterns of all coordinates and temperatures, in particle order: equal
+/// exactly when the final positions and temperatures are bit-identical.
+std::uint64_t stateChecksum(const Particles& p) {
     std::uint64_t hash = 14695981039346656037ull;
     auto mix = [&](double value) {
         const auto bits = std::bit_cast<std::uint64_t>(value);
@@ -53,38 +51,25 @@ std::uint64_t positionChecksum(const Particles& p) {
         mix(x.y);
         mix(x.z);
     }
+    for (const double t : p.temperature) {
+        mix(t);
+    }
     return hash;
 }
 
-/// The explicit heat step coupled to every DEM step: bottom wall hot, the rest adiabatic, so
-/// heat flows through the contacts that exist at that step.
-class HeatCoupling {
-public:
-    explicit HeatCoupling(DemSolver& solver) : m_solver(solver) {
-        const Walls& walls = solver.walls();
-        m_conditions.assign(walls.size(), WallThermalCondition::adiabatic());
-        if (const auto bottom = walls.find("bottom")) {
-            m_conditions[*bottom] = WallThermalCondition::fixed(373.0);
-        }
-        Particles& p = solver.particles();
-        std::fill(p.temperature.begin(), p.temperature.end(), 293.0);
+/// The explicit heat step coupled to every DEM step, in the contact pass: bottom wall hot, the
+/// rest adiabatic, so heat flows through the contacts that exist at that step.
+void enableBenchHeat(DemSolver& solver) {
+    const Walls& walls = solver.walls();
+    std::vector<WallThermalCondition> conditions(walls.size(), WallThermalCondition::adiabatic());
+    if (const auto bottom = walls.find("bottom")) {
+        conditions[*bottom] = WallThermalCondition::fixed(373.0);
     }
-
-    void afterStep() {
-        m_solver.contacts(m_pairs, m_wall_contacts);
-        m_graph.build(m_solver.particles(), m_solver.materials(), m_pairs, m_wall_contacts,
-                      m_conditions, m_heat.settings().conductance);
-        m_heat.step(m_solver.particles(), m_graph, m_solver.dt());
-    }
-
-private:
-    DemSolver& m_solver;
-    std::vector<WallThermalCondition> m_conditions;
-    HeatSolver m_heat;
-    ConductanceGraph m_graph;
-    PairContacts m_pairs;
-    WallContacts m_wall_contacts;
-};
+    Particles& p = solver.particles();
+    std::fill(p.temperature.begin(), p.temperature.end(), 293.0);
+    solver.enableConduction(
+        ContactConduction(ConductanceSettings{}, solver.materials(), std::move(conditions), 1));
+}
 
 struct Repeat {
     double seconds = 0.0;
@@ -105,10 +90,8 @@ Repeat runOnce(const DenseBed& bed, double dt, const BenchmarkOptions& options) 
     settings.dt = dt;
     settings.skin = options.skin;
     DemSolver solver(p, walls, bed.materials, settings);
-    std::optional<HeatCoupling> coupling;
     if (heat) {
-        coupling.emplace(solver);
-        solver.setAfterStep([&] { coupling->afterStep(); });
+        enableBenchHeat(solver);
     }
     const std::size_t builds_before = solver.neighbors().builds();
     const auto start = std::chrono::steady_clock::now();
@@ -118,7 +101,7 @@ Repeat runOnce(const DenseBed& bed, double dt, const BenchmarkOptions& options) 
     r.rebuilds = solver.neighbors().builds() - builds_before;
     r.entries_per_particle = static_cast<double>(solver.neighbors().pairEntries()) /
                              static_cast<double>(p.size());
-    r.checksum = positionChecksum(p);
+    r.checksum = stateChecksum(p);
     PairContacts pairs;
     WallContacts wall_contacts;
     solver.contacts(pairs, wall_contacts);

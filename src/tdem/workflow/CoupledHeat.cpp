@@ -27,26 +27,38 @@ CoupledHeat::CoupledHeat(const CaseConfig& config, DemSolver& solver)
               config.heat->particle_heat_source);
     m_stored_start = storedHeat(m_particles);
     m_books.addRow({solver.time(), m_stored_start, 0.0, 0.0, 0.0});
+    if (m_heat.settings().method == HeatMethod::explicit_euler) {
+        // Explicit steps run inside the contact pass: no contact list or graph per heat step.
+        solver.enableConduction(ContactConduction(m_heat.settings().conductance,
+                                                  solver.materials(), m_conditions, m_every));
+    }
+}
+
+const HeatBalance& CoupledHeat::balance() const noexcept {
+    const ContactConduction* fused = m_solver.conduction();
+    return fused ? fused->balance() : m_heat.balance();
 }
 
 void CoupledHeat::afterStep() {
     if (m_solver.stepCount() % m_every != 0) {
         return;
     }
-    m_solver.contacts(m_pairs, m_wall_contacts);
-    m_graph.build(m_particles, m_solver.materials(), m_pairs, m_wall_contacts, m_conditions,
-                  m_heat.settings().conductance);
-    m_heat.step(m_particles, m_graph, static_cast<double>(m_every) * m_solver.dt());
+    if (!m_solver.conduction()) {
+        m_solver.contacts(m_pairs, m_wall_contacts);
+        m_graph.build(m_particles, m_solver.materials(), m_pairs, m_wall_contacts, m_conditions,
+                      m_heat.settings().conductance);
+        m_heat.step(m_particles, m_graph, static_cast<double>(m_every) * m_solver.dt());
+    }
     ++m_heat_steps;
     if (m_heat_steps % 100 == 0) {
-        const HeatBalance& b = m_heat.balance();
+        const HeatBalance& b = balance();
         m_books.addRow({m_solver.time(), storedHeat(m_particles), b.wall_heat_flow[m_bottom],
                         b.wall_heat_flow[m_plate], b.wallHeatIn()});
     }
 }
 
 Json CoupledHeat::summary() const {
-    const HeatBalance& b = m_heat.balance();
+    const HeatBalance& b = balance();
     Json s = Json::object();
     s["coupled"] = true;
     s["heat_steps"] = m_heat_steps;

@@ -16,7 +16,9 @@ namespace tdem {
 /// Heat conduction advanced while the bed moves ([heat] coupled = true): every `every_n_steps`
 /// mechanical steps the conductance network is rebuilt from the current contacts (they come and
 /// go) and temperatures advance by every_n_steps * dt. Bottom wall and plate are isothermal, the
-/// side adiabatic, as in the static heat stage. Attach with DemSolver::setAfterStep.
+/// side adiabatic, as in the static heat stage. Attach with DemSolver::setAfterStep. With the
+/// explicit solver the heat steps run inside the DEM's contact pass (ContactConduction); with
+/// the implicit ones each heat step builds the network from the contacts and solves it.
 class CoupledHeat {
 public:
     CoupledHeat(const CaseConfig& config, DemSolver& solver);
@@ -26,7 +28,7 @@ public:
     /// Heat books since the start: rows of time, stored heat, wall flows, heat in.
     const CsvTable& books() const noexcept { return m_books; }
     Json summary() const;
-    const HeatBalance& balance() const noexcept { return m_heat.balance(); }
+    const HeatBalance& balance() const noexcept;
 
 private:
     DemSolver& m_solver;

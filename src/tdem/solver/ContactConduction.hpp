@@ -1,0 +1,62 @@
+#pragma once
+
+#include "tdem/core/Material.hpp"
+#include "tdem/solver/HeatBalance.hpp"
+#include "tdem/thermal/ConductanceGraph.hpp"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace tdem {
+
+/// Heat conduction advanced inside the DEM's contact pass (DemSolver::enableConduction): every
+/// `every_n_steps` mechanical steps one explicit Euler step of length every_n_steps * dt through
+/// the contacts of that step, T_i += dt (sum_j k_ij (T_j - T_i) + sum_w k_iw (T_w - T_i) + s_i)
+/// / C_i, with the conductances of SPEC section 5 (pairs k_ij = 1 / (r_i(a) + r_j(a)),
+/// isothermal walls k_iw = 1 / r_i(a), adiabatic walls nothing).
+///
+/// This is the static path's arithmetic (ConductanceGraph + explicit HeatSolver) without building
+/// a graph: the pair loop that computes a contact's force also computes its conductance, and the
+/// per-particle gather that sums forces sums heat flows, in the same fixed order (so temperatures
+/// do not depend on the thread count either). It relies on every law's half-resistance being
+/// c / (kappa a) (all four are): then k = g_ij a with g_ij = 1 / (r_i(1) + r_j(1)) computed once
+/// per material pair; the constructor checks it.
+class ContactConduction {
+public:
+    /// `walls[w]` is wall w's thermal boundary (indexed like Walls::walls); every_n_steps >= 1.
+    ContactConduction(const ConductanceSettings& settings, std::span<const Material> materials,
+                      std::vector<WallThermalCondition> walls, std::uint64_t every_n_steps);
+
+    /// a^2 / (R* delta) of the contact-radius model.
+    double radiusFactor() const noexcept { return m_radius_factor; }
+    /// g of a pair of materials a, b: k = g sqrt(radiusFactor() R* delta) [W/K per m].
+    double pairCoefficient(std::uint16_t a, std::uint16_t b) const noexcept {
+        return m_pair[a * m_materials + b];
+    }
+    const double* pairCoefficients() const noexcept { return m_pair.data(); }
+    std::size_t materialCount() const noexcept { return m_materials; }
+    /// g of a particle of material m at an isothermal wall: k = g sqrt(radiusFactor() R_i delta).
+    double wallCoefficient(std::uint16_t m) const noexcept { return m_wall[m]; }
+    const std::vector<WallThermalCondition>& walls() const noexcept { return m_walls; }
+    std::uint64_t everyNSteps() const noexcept { return m_every; }
+
+    /// The heat books since conduction was enabled (HeatBalance's meaning).
+    const HeatBalance& balance() const noexcept { return m_balance; }
+    /// Books one heat step of length dt: the wall flows of that step [W] and the sources' total.
+    void book(std::span<const double> wall_heat_flow, double source_total, double dt);
+    /// Heat steps taken so far.
+    std::uint64_t steps() const noexcept { return m_steps; }
+
+private:
+    double m_radius_factor;
+    std::size_t m_materials;
+    std::vector<double> m_pair;
+    std::vector<double> m_wall;
+    std::vector<WallThermalCondition> m_walls;
+    std::uint64_t m_every;
+    HeatBalance m_balance;
+    std::uint64_t m_steps = 0;
+};
+
+} // namespace tdem
