@@ -532,8 +532,8 @@ void checkFits(const std::filesystem::path& path, const Checkpoint& c, DemSolver
     if (!(c.gravity == solver.settings().gravity)) {
         mismatch(path, "gravity differs");
     }
-    if (c.reference.skin != solver.settings().skin) {
-        mismatch(path, "the neighbour skin differs");
+    if (c.reference.skin < solver.settings().skin || c.reference.skin > solver.settings().max_skin) {
+        mismatch(path, "the neighbour skin is outside this case's range");
     }
 }
 

@@ -44,9 +44,18 @@ DemSolver::DemSolver(Particles& particles, Walls& walls, std::vector<Material> m
     // Materials never change during a run (a permutation moves them with their particles).
     m_one_material = std::all_of(m_particles.material.begin(), m_particles.material.end(),
                                  [](std::uint16_t m) { return m == 0; });
+    const auto smallest = std::min_element(particles.radius.begin(), particles.radius.end());
+    const double smallest_radius = smallest == particles.radius.end() ? 0.02 : *smallest;
+    if (m_settings.max_skin <= 0.0) {
+        m_settings.max_skin = m_settings.skin <= 0.0 ? smallest_radius : m_settings.skin;
+    }
     if (m_settings.skin <= 0.0) {
-        const auto smallest = std::min_element(particles.radius.begin(), particles.radius.end());
-        m_settings.skin = smallest == particles.radius.end() ? 1e-3 : 0.05 * *smallest;
+        m_settings.skin = std::min(0.05 * smallest_radius, m_settings.max_skin);
+    }
+    if (!(m_settings.max_skin >= m_settings.skin) || !std::isfinite(m_settings.max_skin)) {
+        throw Error(fmt::format("DEM: the largest skin ({} m) must be finite and at least the "
+                                "skin ({} m)",
+                                m_settings.max_skin, m_settings.skin));
     }
     refresh();
 }
@@ -61,7 +70,19 @@ void DemSolver::rebuildNeighbors() {
     if (interval > 0 && m_parallel && m_neighbors.builds() % interval == 0) {
         sortParticles();
     }
-    m_neighbors.build(m_particles, m_walls, m_settings.skin);
+    double skin = m_settings.skin;
+    if (m_settings.max_skin > skin) {
+        const std::size_t n = m_particles.localCount();
+        const Vec3* __restrict v = m_particles.velocity.data();
+        double max_speed2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : max_speed2) if (m_parallel)
+        for (std::size_t i = 0; i < n; ++i) {
+            max_speed2 = std::max(max_speed2, norm2(v[i]));
+        }
+        skin = std::clamp(2.0 * std::sqrt(max_speed2) * m_settings.dt * kListSteps, skin,
+                          m_settings.max_skin);
+    }
+    m_neighbors.build(m_particles, m_walls, skin);
 }
 
 namespace {

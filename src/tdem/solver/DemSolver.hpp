@@ -24,6 +24,13 @@ struct DemSettings {
     /// paper's dense bed 0.025 d lists 2.9 entries per particle against 3.65 at 0.1 d and runs
     /// 1.6x faster; a rebuild comes every ~skin/(2 v dt) steps (every step checks).
     double skin = 0.0;
+    /// Largest skin [m] a list build may take while spheres move fast; 0: the smallest radius
+    /// when `skin` is 0 too, else `skin` (a skin that was chosen is kept). Each build takes
+    /// clamp(2 v_max dt kListSteps, skin, max_skin), v_max the fastest sphere's speed, so a list
+    /// lasts ~kListSteps steps where it can: a sphere falling at 5 m/s would otherwise force a
+    /// rebuild (~20 steps' worth of the contact pass) every step at the dense-bed skin. Settled
+    /// beds keep `skin`.
+    double max_skin = 0.0;
     /// Loops over fewer particles than this run on one thread: a few hundred spheres are faster
     /// serial than through OpenMP's fork and join (several per step). Results do not depend on it.
     std::size_t parallel_threshold = 2000;
@@ -57,6 +64,8 @@ class DemSolver {
 public:
     /// The contact pass keeps a cursor per wall on the stack.
     static constexpr std::size_t kMaxWalls = 8;
+    /// Steps a list should last at least, where max_skin allows (see DemSettings::max_skin).
+    static constexpr double kListSteps = 20.0;
 
     DemSolver(Particles& particles, Walls& walls, std::vector<Material> materials,
               DemSettings settings);

@@ -14,7 +14,6 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
-#include <omp.h>
 #include <ostream>
 #include <sstream>
 
@@ -83,18 +82,6 @@ std::string specLine(const DenseBedSpec& spec) {
                        spec.seed);
 }
 
-/// Restores the OpenMP thread count on every exit, exceptions included.
-class ThreadCountGuard {
-public:
-    ThreadCountGuard() : m_threads(omp_get_max_threads()) {}
-    ~ThreadCountGuard() { omp_set_num_threads(m_threads); }
-    ThreadCountGuard(const ThreadCountGuard&) = delete;
-    ThreadCountGuard& operator=(const ThreadCountGuard&) = delete;
-
-private:
-    int m_threads;
-};
-
 } // namespace
 
 Material paperGlass(double youngs_modulus) {
@@ -105,10 +92,6 @@ Material paperGlass(double youngs_modulus) {
 
 DenseBed makeDenseBed(const DenseBedSpec& spec, const DenseBedLog& log) {
     const auto start = std::chrono::steady_clock::now();
-    // One thread: the result is the same on any count, and on a small shared machine a second
-    // thread mostly spins at the barriers of the many short parallel regions per step.
-    const ThreadCountGuard guard;
-    omp_set_num_threads(1);
     DenseBed bed;
     InsertionRegion region;
     region.cylinder_radius = spec.container_radius;

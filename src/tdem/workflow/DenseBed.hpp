@@ -51,8 +51,8 @@ Material paperGlass(double youngs_modulus);
 /// E = 5e6 Pa (dt from the Rayleigh time, so steps are 100x longer than at 5e10) with e = 0.5,
 /// then kinetic-energy quenching; then stiffening by x10 per stage to the target modulus, each
 /// stage with dt = 0.2 t_R of its own E and quenched. The returned bed is at rest, with the
-/// paper's glass (e = 0.865, mu = 0.3) at the target modulus. Runs on one OpenMP thread (the
-/// result is the same on any count) and restores the thread count after.
+/// paper's glass (e = 0.865, mu = 0.3) at the target modulus. The result is the same on any
+/// OpenMP thread count.
 DenseBed makeDenseBed(const DenseBedSpec& spec, const DenseBedLog& log = {});
 
 /// Reads the bed from `cache_path` if that file holds one made from the same spec, otherwise

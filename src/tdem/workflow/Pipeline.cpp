@@ -84,6 +84,8 @@ DemSolver makeSolver(const CaseConfig& config, Bed& bed) {
     settings.gravity = config.simulation.gravity;
     settings.dt = mechanicalTimeStep(config.simulation, config.material, *min_r);
     settings.skin = neighborSkin(config.simulation, *max_r);
+    // A chosen skin is kept; the default grows up to a radius while spheres fall fast.
+    settings.max_skin = config.simulation.neighbor_skin ? settings.skin : *max_r;
     return DemSolver(bed.particles, bed.walls, bed.materials, settings);
 }
 

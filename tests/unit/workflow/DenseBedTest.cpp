@@ -113,13 +113,19 @@ TEST(DenseBed, CacheReadsBackTheSameBedAndRemakesForAnotherSpec) {
 
 std::uint64_t fnv1a(const Particles& p) {
     std::uint64_t hash = 0xcbf29ce484222325ull;
+    auto mix = [&](double c) {
+        const auto bits = std::bit_cast<std::uint64_t>(c);
+        for (int k = 0; k < 8; ++k) {
+            hash = (hash ^ ((bits >> (8 * k)) & 0xffu)) * 0x100000001b3ull;
+        }
+    };
     for (const Vec3& x : p.position) {
         for (const double c : {x.x, x.y, x.z}) {
-            const auto bits = std::bit_cast<std::uint64_t>(c);
-            for (int k = 0; k < 8; ++k) {
-                hash = (hash ^ ((bits >> (8 * k)) & 0xffu)) * 0x100000001b3ull;
-            }
+            mix(c);
         }
+    }
+    for (const double t : p.temperature) {
+        mix(t);
     }
     return hash;
 }

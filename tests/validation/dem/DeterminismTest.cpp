@@ -47,9 +47,16 @@ struct State {
     std::size_t wall_contacts = 0;
 };
 
-State fallWithThreads(int threads) {
+struct FallOptions {
+    int threads = 1;
+    double skin = 0.0;     ///< DemSettings' (0: the default, which grows while spheres are fast)
+    double max_skin = 0.0; ///< DemSettings'
+    std::size_t sort_interval = 1;
+};
+
+State fall(const FallOptions& o) {
     const int previous = omp_get_max_threads();
-    omp_set_num_threads(threads);
+    omp_set_num_threads(o.threads);
     Particles p = randomColumn(250, 2024);
     Walls walls = cylinderContainer(kContainerRadius, std::nullopt);
     Material soft; // the paper's glass, softened so that a short run has many collisions
@@ -58,6 +65,9 @@ State fallWithThreads(int threads) {
     DemSettings settings;
     settings.dt = 0.2 * rayleighTime(p, materials);
     settings.parallel_threshold = 0; // a small bed, but every loop must really run on 2 threads
+    settings.skin = o.skin;
+    settings.max_skin = o.max_skin;
+    settings.sort_interval = o.sort_interval;
     DemSolver solver(p, walls, materials, settings);
     State state;
     PairContacts pairs;
@@ -79,11 +89,11 @@ State fallWithThreads(int threads) {
 TEST(Determinism, OneAndTwoThreadsGiveBitwiseIdenticalState) {
     // Every force is summed in a fixed order (per-entry forces, then per-particle gathers in
     // ascending entry order), so the thread count must not change a single bit.
-    const State one = fallWithThreads(1);
-    const State two = fallWithThreads(2);
+    const State one = fall({1});
+    const State two = fall({2});
     // The run must exercise what could break determinism: contacts with friction and damping,
     // wall contacts and neighbour-list rebuilds.
-    EXPECT_GT(one.builds, 5u); // seed 2024 gives 82 builds, 113 and 44 contacts
+    EXPECT_GT(one.builds, 5u); // seed 2024 gives 74 builds, 113 and 44 contacts
     EXPECT_GT(one.pair_contacts, 50u);
     EXPECT_GT(one.wall_contacts, 20u);
     ASSERT_EQ(one.position.size(), two.position.size());
@@ -95,6 +105,25 @@ TEST(Determinism, OneAndTwoThreadsGiveBitwiseIdenticalState) {
     }
     EXPECT_EQ(mismatches, 0u);
     EXPECT_EQ(one.builds, two.builds);
+}
+
+TEST(Determinism, TheSkinChangesTheWorkNotTheResult) {
+    // Without renumbering, a longer list only adds entries whose spheres are apart, and those
+    // contribute exact zeros in the same summation order: the run must not change a bit, while
+    // the grown skin (up to a radius while the spheres fly at ~0.5 m/s) rebuilds far less often.
+    FallOptions fixed;
+    fixed.skin = 1e-4; // 0.025 diameters, the dense-bed default
+    fixed.max_skin = fixed.skin;
+    fixed.sort_interval = 0;
+    FallOptions grown = fixed;
+    grown.max_skin = kRadius;
+    const State a = fall(fixed);
+    const State b = fall(grown);
+    EXPECT_LT(2 * b.builds, a.builds); // 74 against 316
+    EXPECT_EQ(a.position, b.position);
+    EXPECT_EQ(a.velocity, b.velocity);
+    EXPECT_EQ(a.angular_velocity, b.angular_velocity);
+    EXPECT_EQ(a.pair_contacts, b.pair_contacts);
 }
 
 } // namespace
