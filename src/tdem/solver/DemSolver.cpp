@@ -500,7 +500,7 @@ std::size_t DemSolver::memoryBytes() const noexcept {
         walls += bytes(m_wall_entry_heat[w]);
     }
     return bytes(m_entry_force) + bytes(m_entry_torque_axis) + bytes(m_entry_conductance) +
-           walls + m_neighbors.memoryBytes();
+           bytes(m_conductance_sum) + walls + m_neighbors.memoryBytes();
 }
 
 } // namespace tdem

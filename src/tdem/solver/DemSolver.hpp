@@ -39,8 +39,10 @@ struct DemSettings {
     /// (>= parallel_threshold) are sorted: there neighbours far apart in memory make the two
     /// threads fight over cache lines, while a small bed's arrays fit in cache anyway (and keep
     /// the indices a caller gave them). A sort costs ~1/5 of a build (1.7 ms for 7500
-    /// spheres) and a list lasts >= ~200 steps, so 1 keeps the order fresh for < 1 % of the time.
-    std::size_t sort_interval = 1;
+    /// spheres). In a settled bed a list lasts thousands of steps and the order hardly decays;
+    /// spheres in free fall rebuild every few steps, where sorting at every build took 16 % of
+    /// the time (100 000 spheres): every 8th build keeps that near 2 %.
+    std::size_t sort_interval = 8;
 };
 
 /// The Rayleigh time of the smallest, fastest particle: min over particles of t_R(R, material).
