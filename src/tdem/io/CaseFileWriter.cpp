@@ -111,7 +111,8 @@ std::string toToml(const CaseConfig& c) {
         w.number("dt_fraction", c.simulation.dt_fraction);
     }
     w.integer("threads", c.simulation.threads);
-    w.number("neighbor_skin", c.simulation.neighbor_skin, "0.1 particle diameters");
+    w.number("neighbor_skin", c.simulation.neighbor_skin,
+             "0.025 particle diameters, grown up to a radius while spheres move fast");
     if (c.settle) {
         w.section("settle");
         w.number("max_time", c.settle->max_time);
