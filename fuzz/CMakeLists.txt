@@ -15,6 +15,7 @@ file(GLOB reader_sources CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/tdem/neighbor/*.cpp)
 list(APPEND reader_sources
      ${PROJECT_SOURCE_DIR}/src/tdem/solver/DemSolver.cpp
+     ${PROJECT_SOURCE_DIR}/src/tdem/solver/ContactConduction.cpp
      ${PROJECT_SOURCE_DIR}/src/tdem/workflow/Insertion.cpp) # the case file's bed-height check
 add_library(tdem_fuzz_readers STATIC ${reader_sources})
 target_include_directories(tdem_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR}/src)
