@@ -56,7 +56,6 @@ void ContactConduction::book(std::span<const double> wall_heat_flow, double sour
     }
     m_balance.source_heat_in += dt * source_total;
     m_balance.time += dt;
-    ++m_steps;
 }
 
 } // namespace tdem

@@ -30,10 +30,8 @@ public:
 
     /// a^2 / (R* delta) of the contact-radius model.
     double radiusFactor() const noexcept { return m_radius_factor; }
-    /// g of a pair of materials a, b: k = g sqrt(radiusFactor() R* delta) [W/K per m].
-    double pairCoefficient(std::uint16_t a, std::uint16_t b) const noexcept {
-        return m_pair[a * m_materials + b];
-    }
+    /// g of each pair of materials a, b at [a * materialCount() + b]: k = g sqrt(radiusFactor()
+    /// R* delta) [W/K per m].
     const double* pairCoefficients() const noexcept { return m_pair.data(); }
     std::size_t materialCount() const noexcept { return m_materials; }
     /// g of a particle of material m at an isothermal wall: k = g sqrt(radiusFactor() R_i delta).
@@ -45,8 +43,6 @@ public:
     const HeatBalance& balance() const noexcept { return m_balance; }
     /// Books one heat step of length dt: the wall flows of that step [W] and the sources' total.
     void book(std::span<const double> wall_heat_flow, double source_total, double dt);
-    /// Heat steps taken so far.
-    std::uint64_t steps() const noexcept { return m_steps; }
 
 private:
     double m_radius_factor;
@@ -56,7 +52,6 @@ private:
     std::vector<WallThermalCondition> m_walls;
     std::uint64_t m_every;
     HeatBalance m_balance;
-    std::uint64_t m_steps = 0;
 };
 
 } // namespace tdem

@@ -8,7 +8,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -29,10 +28,6 @@ DemSolver::DemSolver(Particles& particles, Walls& walls, std::vector<Material> m
       m_table(m_materials), m_settings(settings) {
     if (!(m_settings.dt > 0.0) || !std::isfinite(m_settings.dt)) {
         throw Error("DEM: the time step must be positive and finite");
-    }
-    if (m_walls.size() > kMaxWalls) {
-        throw Error(fmt::format("DEM: {} walls, at most {} are supported", m_walls.size(),
-                                kMaxWalls));
     }
     for (const Wall& wall : m_walls.walls) {
         if (wall.material >= m_materials.size()) {

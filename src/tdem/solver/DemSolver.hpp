@@ -64,8 +64,6 @@ double rayleighTime(const Particles& particles, std::span<const Material> materi
 /// The contact force is evaluated with the half-step velocity (as LIGGGHTS and LAMMPS do).
 class DemSolver {
 public:
-    /// The contact pass keeps a cursor per wall on the stack.
-    static constexpr std::size_t kMaxWalls = 8;
     /// Steps a list should last at least, where max_skin allows (see DemSettings::max_skin).
     static constexpr double kListSteps = 20.0;
 
