@@ -265,8 +265,6 @@ void writePayload(ByteWriter& out, const CheckpointHeader& header, const DemSolv
     out.array(list.row_start);
     out.array(list.neighbor);
     out.array(list.history);
-    out.array(list.incoming_start);
-    out.array(list.incoming_entry);
     out.value<std::uint64_t>(list.walls.size());
     for (const NeighborList::WallEntries& entries : list.walls) {
         out.array(entries.particle);
@@ -303,22 +301,6 @@ void checkNeighbors(ByteReader& in, const Checkpoint& c) {
                         " names particle " + std::to_string(list.neighbor[e]));
             }
         }
-    }
-    // The transpose is a function of the rows: rebuild it and compare.
-    std::vector<std::uint32_t> incoming_start(n + 1, 0);
-    for (const std::uint32_t j : list.neighbor) {
-        ++incoming_start[j + 1];
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-        incoming_start[i + 1] += incoming_start[i];
-    }
-    std::vector<std::uint32_t> incoming_entry(entries);
-    std::vector<std::uint32_t> fill(incoming_start.begin(), incoming_start.end() - 1);
-    for (std::uint32_t e = 0; e < entries; ++e) {
-        incoming_entry[fill[list.neighbor[e]]++] = e;
-    }
-    if (incoming_start != list.incoming_start || incoming_entry != list.incoming_entry) {
-        in.fail("the incoming (transposed) rows are not the transpose of the pair rows");
     }
     if (list.walls.size() != c.walls.size()) {
         in.fail("wall lists for " + std::to_string(list.walls.size()) + " walls, but " +
@@ -402,8 +384,6 @@ void readPayload(ByteReader& in, Checkpoint& c) {
     list.row_start = in.array<std::uint32_t>("row starts");
     list.neighbor = in.array<std::uint32_t>("neighbours");
     list.history = in.array<TangentialHistory>("pair histories");
-    list.incoming_start = in.array<std::uint32_t>("incoming starts");
-    list.incoming_entry = in.array<std::uint32_t>("incoming entries");
     const std::uint64_t wall_lists = in.count(24, "wall lists");
     for (std::uint64_t w = 0; w < wall_lists; ++w) {
         NeighborList::WallEntries entries;

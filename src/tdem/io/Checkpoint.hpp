@@ -28,7 +28,7 @@ namespace tdem {
 class DemSolver;
 
 /// Format version written now; a reader accepts only this one (the layout has no optional parts).
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+inline constexpr std::uint32_t kCheckpointVersion = 2;
 /// File name ending that newestValidCheckpoint() looks for.
 inline constexpr std::string_view kCheckpointExtension = ".tdemckpt";
 

@@ -23,7 +23,7 @@ void NeighborList::build(const Particles& particles, const Walls& walls_in, doub
     }
     m_skin = skin;
     buildPairs(particles);
-    buildIncoming(particles.size());
+    m_blocks.build(row_start, neighbor, m_block_size);
     releaseScratch();
     buildWalls(particles, walls_in);
     m_reference_positions = particles.position;
@@ -176,7 +176,7 @@ void NeighborList::permute(std::span<const std::uint32_t> order) {
         row_start.swap(start);
         neighbor.swap(new_neighbor);
         history.swap(new_history);
-        buildIncoming(n);
+        m_blocks.build(row_start, neighbor, m_block_size);
         releaseScratch();
     }
     for (WallEntries& entries : walls) {
@@ -206,23 +206,6 @@ void NeighborList::permute(std::span<const std::uint32_t> order) {
     }
 }
 
-void NeighborList::buildIncoming(std::size_t n) {
-    incoming_start.assign(n + 1, 0);
-    for (const std::uint32_t j : neighbor) {
-        ++incoming_start[j + 1];
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-        incoming_start[i + 1] += incoming_start[i];
-    }
-    incoming_entry.resize(neighbor.size());
-    std::vector<std::uint32_t> fill(incoming_start.begin(), incoming_start.end() - 1);
-    // Walking entries in ascending order leaves each particle's incoming list ascending.
-    for (std::uint32_t e = 0; e < neighbor.size(); ++e) {
-        incoming_entry[fill[neighbor[e]]++] = e;
-    }
-    indexOwners();
-}
-
 void NeighborList::releaseScratch() {
     // The previous rows are needed only while a build merges their histories (or a permutation
     // fills the new rows): between builds they would be a third of the list's memory. A build
@@ -230,13 +213,6 @@ void NeighborList::releaseScratch() {
     std::vector<std::uint32_t>().swap(m_old_row_start);
     std::vector<std::uint32_t>().swap(m_old_neighbor);
     std::vector<TangentialHistory>().swap(m_old_history);
-}
-
-void NeighborList::indexOwners() {
-    m_owner.resize(neighbor.size());
-    for (std::uint32_t i = 0; i + 1 < row_start.size(); ++i) {
-        std::fill(m_owner.begin() + row_start[i], m_owner.begin() + row_start[i + 1], i);
-    }
 }
 
 void NeighborList::buildWalls(const Particles& particles, const Walls& walls_in) {
@@ -270,16 +246,17 @@ void NeighborList::buildWalls(const Particles& particles, const Walls& walls_in)
 namespace tdem {
 
 namespace {
-template <class T> std::size_t heapBytes(const std::vector<T>& v) noexcept {
+template <class T>
+std::size_t heapBytes(const std::vector<T>& v) noexcept {
     return v.capacity() * sizeof(T);
 }
 } // namespace
 
 std::size_t NeighborList::memoryBytes() const noexcept {
     std::size_t bytes = heapBytes(row_start) + heapBytes(neighbor) + heapBytes(history) +
-                        heapBytes(incoming_start) + heapBytes(incoming_entry) + heapBytes(walls) +
-                        heapBytes(m_reference_positions) + heapBytes(m_reference_wall_points) +
-                        heapBytes(m_owner) + heapBytes(m_old_row_start) + heapBytes(m_old_neighbor) +
+                        heapBytes(walls) + heapBytes(m_reference_positions) +
+                        heapBytes(m_reference_wall_points) + m_blocks.memoryBytes() +
+                        heapBytes(m_old_row_start) + heapBytes(m_old_neighbor) +
                         heapBytes(m_old_history);
     for (const WallEntries& w : walls) {
         bytes += heapBytes(w.particle) + heapBytes(w.history);

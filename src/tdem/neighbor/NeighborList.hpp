@@ -5,6 +5,7 @@
 #include "tdem/core/Vec3.hpp"
 #include "tdem/geometry/Wall.hpp"
 #include "tdem/neighbor/CellGrid.hpp"
+#include "tdem/neighbor/PairBlocks.hpp"
 
 #include <cstdint>
 #include <span>
@@ -17,10 +18,10 @@ namespace tdem {
 /// tangential history.
 ///
 /// Pairs: row i holds the j > i with |x_i - x_j| < R_i + R_j + skin, ascending (CSR:
-/// entries row_start[i] .. row_start[i+1]). `incoming_*` is the transpose (for each particle, the
-/// entries where it is j, ascending), so forces can be gathered per particle in a fixed order:
-/// the result does not depend on the thread count. Walls: per wall, the particles whose surface is
-/// within `skin` of it, ascending.
+/// entries row_start[i] .. row_start[i+1]). blocks() indexes the entries whose j lies in a later
+/// block of particles, so the contact pass sums every particle's forces in an order fixed by the
+/// list (PairBlocks): the result does not depend on the thread count. Walls: per wall, the
+/// particles whose surface is within `skin` of it, ascending.
 ///
 /// The list stays valid while no particle has moved more than skin/2 and no particle plus wall
 /// displacement exceeds the skin (needsRebuild()); rebuilding carries the history of every pair
@@ -35,8 +36,6 @@ public:
     std::vector<std::uint32_t> row_start;
     std::vector<std::uint32_t> neighbor;
     std::vector<TangentialHistory> history;
-    std::vector<std::uint32_t> incoming_start;
-    std::vector<std::uint32_t> incoming_entry;
     std::vector<WallEntries> walls;
 
     void build(const Particles& particles, const Walls& walls_in, double skin);
@@ -54,9 +53,15 @@ public:
     void permute(std::span<const std::uint32_t> order);
 
     std::size_t pairEntries() const noexcept { return neighbor.size(); }
-    /// The row (particle i) of each pair entry, derived from row_start: lets a pair loop run flat
-    /// over entries, which vectorises (rows hold a few entries each).
-    const std::vector<std::uint32_t>& owners() const noexcept { return m_owner; }
+    /// The particle blocks and cross entries of the current rows (derived from them).
+    const PairBlocks& blocks() const noexcept { return m_blocks; }
+    /// Particles per block from now on (0: PairBlocks::blockSize(n)); re-indexes the current rows.
+    void setBlockSize(std::size_t particles) {
+        m_block_size = particles;
+        if (!row_start.empty()) {
+            m_blocks.build(row_start, neighbor, m_block_size);
+        }
+    }
     std::size_t builds() const noexcept { return m_builds; }
     double skin() const noexcept { return m_skin; }
 
@@ -78,13 +83,11 @@ public:
         m_builds = saved.builds;
         m_reference_positions = std::move(saved.positions);
         m_reference_wall_points = std::move(saved.wall_points);
-        indexOwners();
+        m_blocks.build(row_start, neighbor, m_block_size);
     }
 
 private:
     void buildPairs(const Particles& particles);
-    void buildIncoming(std::size_t n);
-    void indexOwners();
     void releaseScratch();
     void buildWalls(const Particles& particles, const Walls& walls_in);
 
@@ -93,7 +96,8 @@ private:
     CellGrid m_grid;
     std::vector<Vec3> m_reference_positions;
     std::vector<Vec3> m_reference_wall_points;
-    std::vector<std::uint32_t> m_owner;
+    PairBlocks m_blocks;
+    std::size_t m_block_size = 0;
     // Previous lists, used while a rebuild carries the histories over (empty between builds).
     std::vector<std::uint32_t> m_old_row_start;
     std::vector<std::uint32_t> m_old_neighbor;

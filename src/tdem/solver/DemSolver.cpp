@@ -4,12 +4,11 @@
 #include "tdem/core/Error.hpp"
 #include "tdem/solver/PairForceKernel.hpp"
 
-#include <fmt/format.h>
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 #include <limits>
+#include <omp.h>
 #include <string>
 
 namespace tdem {
@@ -52,6 +51,7 @@ DemSolver::DemSolver(Particles& particles, Walls& walls, std::vector<Material> m
                                 "skin ({} m)",
                                 m_settings.max_skin, m_settings.skin));
     }
+    m_neighbors.setBlockSize(m_settings.block_size);
     refresh();
 }
 
@@ -185,33 +185,25 @@ void DemSolver::enableConduction(ContactConduction conduction) {
 
 void DemSolver::forcePass(bool kick, bool heat) {
     Particles& p = m_particles;
-    NeighborList& list = m_neighbors;
+    const NeighborList& list = m_neighbors;
+    const PairBlocks& blocks = list.blocks();
     const std::size_t n = p.size();
     const double dt = m_settings.dt;
-    const std::size_t pair_entries = list.pairEntries();
-    m_entry_force.resize(pair_entries);
-    m_entry_torque_axis.resize(pair_entries);
+    m_cross_force.resize(blocks.slots());
+    m_cross_axis.resize(blocks.slots());
     m_wall_entry_force.resize(m_walls.size());
     for (std::size_t w = 0; w < m_walls.size(); ++w) {
         m_wall_entry_force[w].resize(list.walls[w].particle.size());
     }
-    PairConductionArrays conduction;
     if (heat) {
-        m_entry_conductance.resize(pair_entries);
+        m_cross_heat.resize(blocks.slots());
+        m_cross_conductance.resize(blocks.slots());
         m_conductance_sum.resize(n);
         m_wall_entry_heat.resize(m_walls.size());
         for (std::size_t w = 0; w < m_walls.size(); ++w) {
             m_wall_entry_heat[w].resize(list.walls[w].particle.size());
         }
-        conduction = {m_conduction->radiusFactor(), m_conduction->pairCoefficients(),
-                      m_conduction->materialCount(), m_entry_conductance.data()};
     }
-    const PairForceArrays arrays{p.position.data(),        p.velocity.data(),
-                                 p.angular_velocity.data(), p.radius.data(),
-                                 p.mass.data(),            p.material.data(),
-                                 list.owners().data(),     list.neighbor.data(),
-                                 list.history.data(),      m_entry_force.data(),
-                                 m_entry_torque_axis.data()};
     const double heat_dt = heat ? static_cast<double>(m_conduction->everyNSteps()) * dt : 0.0;
     m_thread_heat_ratio.assign(static_cast<std::size_t>(m_parallel ? omp_get_max_threads() : 1),
                                0.0);
@@ -219,16 +211,19 @@ void DemSolver::forcePass(bool kick, bool heat) {
     {
         const auto threads = static_cast<std::size_t>(omp_get_num_threads());
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
-        // Equal shares of the entries (every entry costs the same), then of the particles.
-        pairForces(arrays, conduction, m_table, dt, pair_entries * t / threads,
-                   pair_entries * (t + 1) / threads, m_one_material);
+        // Consecutive blocks with about equal shares of the entries (every entry costs the same).
+        const std::size_t first_block = firstBlockOfShare(t, threads);
+        const std::size_t end_block = firstBlockOfShare(t + 1, threads);
+        for (std::size_t b = first_block; b < end_block; ++b) {
+            heat ? pairBlock<true>(b) : pairBlock<false>(b);
+        }
 #pragma omp barrier
-        const std::size_t begin = n * t / threads;
-        const std::size_t end = n * (t + 1) / threads;
+        const std::size_t begin = blocks.firstParticle(first_block);
+        const std::size_t end = end_block == blocks.count() ? n : blocks.firstParticle(end_block);
         if (heat) {
-            gatherRange<true>(begin, end, kick, m_thread_heat_ratio[t]);
+            finishRange<true>(first_block, end_block, kick, m_thread_heat_ratio[t]);
         } else {
-            gatherRange<false>(begin, end, kick, m_thread_heat_ratio[t]);
+            finishRange<false>(first_block, end_block, kick, m_thread_heat_ratio[t]);
         }
         if (heat) {
             // Neighbours' temperatures were read above: update only when all threads are done.
@@ -260,20 +255,115 @@ void DemSolver::forcePass(bool kick, bool heat) {
     }
 }
 
+std::size_t DemSolver::firstBlockOfShare(std::size_t t, std::size_t threads) const noexcept {
+    const PairBlocks& blocks = m_neighbors.blocks();
+    const std::size_t count = blocks.count();
+    if (t >= threads) {
+        return count;
+    }
+    const std::vector<std::uint32_t>& row_start = m_neighbors.row_start;
+    const std::size_t share = m_neighbors.pairEntries() * t / threads;
+    std::size_t b = 0;
+    while (b < count && row_start[blocks.firstParticle(b)] < share) {
+        ++b;
+    }
+    return b;
+}
+
 template <bool kHeat>
-void DemSolver::gatherRange(std::size_t begin, std::size_t end, bool kick,
+void DemSolver::pairBlock(std::size_t b) noexcept {
+    Particles& p = m_particles;
+    NeighborList& list = m_neighbors;
+    const PairBlocks& blocks = list.blocks();
+    const std::size_t first = blocks.firstParticle(b);
+    const std::size_t end = blocks.endParticle(b);
+    const std::uint32_t* __restrict row_start = list.row_start.data();
+    const std::uint32_t* __restrict neighbor = list.neighbor.data();
+    const double* __restrict temperature = p.temperature.data();
+    Vec3* __restrict force_sum = p.force.data();
+    Vec3* __restrict axis_sum = p.torque.data(); // sum of n x F_t until finishRange
+    double* __restrict heat_sum = p.heat_flow.data();
+    double* __restrict conductance_sum = m_conductance_sum.data();
+    Vec3* __restrict cross_force = m_cross_force.data();
+    Vec3* __restrict cross_axis = m_cross_axis.data();
+    double* __restrict cross_heat = m_cross_heat.data();
+    double* __restrict cross_conductance = m_cross_conductance.data();
+    for (std::size_t i = first; i < end; ++i) {
+        force_sum[i] = Vec3{};
+        axis_sum[i] = Vec3{};
+        if constexpr (kHeat) {
+            heat_sum[i] = 0.0;
+            conductance_sum[i] = 0.0;
+        }
+    }
+
+    // The pair loop runs on chunks of entries into arrays that stay in L1, then the chunk is
+    // added in entry order: the vectorised loop, without a force array the size of the list.
+    constexpr std::size_t kChunk = 64;
+    std::uint32_t chunk_owner[kChunk];
+    Vec3 chunk_force[kChunk];
+    Vec3 chunk_axis[kChunk];
+    double chunk_conductance[kChunk];
+    const PairForceArrays arrays{p.position.data(), p.velocity.data(),   p.angular_velocity.data(),
+                                 p.radius.data(),   p.mass.data(),       p.material.data(),
+                                 neighbor,          list.history.data(), chunk_owner,
+                                 chunk_force,       chunk_axis};
+    PairConductionArrays conduction;
+    if constexpr (kHeat) {
+        conduction = {m_conduction->radiusFactor(), m_conduction->pairCoefficients(),
+                      m_conduction->materialCount(), chunk_conductance};
+    }
+    const double dt = m_settings.dt;
+    std::uint32_t slot = blocks.firstSlot(b);
+    std::uint32_t row = static_cast<std::uint32_t>(first);
+    const std::uint32_t entries_end = row_start[end];
+    for (std::uint32_t e0 = row_start[first]; e0 < entries_end; e0 += kChunk) {
+        const std::size_t count = std::min<std::size_t>(kChunk, entries_end - e0);
+        for (std::size_t c = 0; c < count; ++c) {
+            while (row_start[row + 1] <= e0 + c) {
+                ++row;
+            }
+            chunk_owner[c] = row;
+        }
+        pairForces(arrays, conduction, m_table, dt, e0, count, m_one_material);
+        for (std::size_t c = 0; c < count; ++c) {
+            const std::uint32_t i = chunk_owner[c];
+            const std::uint32_t j = neighbor[e0 + c];
+            force_sum[i] += chunk_force[c];
+            axis_sum[i] += chunk_axis[c];
+            double flow = 0.0; // into i
+            if constexpr (kHeat) {
+                flow = chunk_conductance[c] * (temperature[j] - temperature[i]);
+                heat_sum[i] += flow;
+                conductance_sum[i] += chunk_conductance[c];
+            }
+            if (j < end) {
+                force_sum[j] -= chunk_force[c];
+                axis_sum[j] += chunk_axis[c];
+                if constexpr (kHeat) {
+                    heat_sum[j] -= flow;
+                    conductance_sum[j] += chunk_conductance[c];
+                }
+            } else {
+                cross_force[slot] = chunk_force[c];
+                cross_axis[slot] = chunk_axis[c];
+                if constexpr (kHeat) {
+                    cross_heat[slot] = flow;
+                    cross_conductance[slot] = chunk_conductance[c];
+                }
+                ++slot;
+            }
+        }
+    }
+}
+
+template <bool kHeat>
+void DemSolver::finishRange(std::size_t first_block, std::size_t end_block, bool kick,
                             double& heat_ratio) noexcept {
     Particles& p = m_particles;
     NeighborList& list = m_neighbors;
+    const PairBlocks& blocks = list.blocks();
     const double dt = m_settings.dt;
-    const std::uint32_t* __restrict row_start = list.row_start.data();
-    const std::uint32_t* __restrict neighbor = list.neighbor.data();
-    const std::uint32_t* __restrict owner = list.owners().data();
-    const std::uint32_t* __restrict incoming_start = list.incoming_start.data();
-    const std::uint32_t* __restrict incoming_entry = list.incoming_entry.data();
-    const Vec3* __restrict entry_force = m_entry_force.data();
-    const Vec3* __restrict entry_axis = m_entry_torque_axis.data();
-    const double* __restrict entry_k = m_entry_conductance.data();
     const double* __restrict radius = p.radius.data();
     const double* __restrict temperature = p.temperature.data();
     const double* __restrict source = p.heat_source.data();
@@ -282,35 +372,31 @@ void DemSolver::gatherRange(std::size_t begin, std::size_t end, bool kick,
     double* __restrict heat_out = p.heat_flow.data();
     double* __restrict conductance_out = m_conductance_sum.data();
 
-    // Pairs in a fixed order: own row, then incoming entries, both ascending.
-    for (std::size_t i = begin; i < end; ++i) {
-        Vec3 force;
-        Vec3 axis;
-        double heat_in = 0.0;
-        double conductance = 0.0;
-        const double ti = kHeat ? temperature[i] : 0.0;
-        for (std::uint32_t e = row_start[i]; e < row_start[i + 1]; ++e) {
-            force += entry_force[e];
-            axis += entry_axis[e];
-            if constexpr (kHeat) {
-                heat_in += entry_k[e] * (temperature[neighbor[e]] - ti);
-                conductance += entry_k[e];
-            }
-        }
-        for (std::uint32_t k = incoming_start[i]; k < incoming_start[i + 1]; ++k) {
-            const std::uint32_t e = incoming_entry[k];
-            force -= entry_force[e];
-            axis += entry_axis[e];
-            if constexpr (kHeat) {
-                heat_in += entry_k[e] * (temperature[owner[e]] - ti);
-                conductance += entry_k[e];
-            }
-        }
-        force_out[i] = force;
-        torque_out[i] = axis * (-radius[i]);
+    // The cross entries aimed at these blocks, in slot order (j is the entry's second particle).
+    const std::uint32_t* __restrict incoming = blocks.incomingSlots().data();
+    const std::uint32_t* __restrict target = blocks.slotTarget().data();
+    const Vec3* __restrict cross_force = m_cross_force.data();
+    const Vec3* __restrict cross_axis = m_cross_axis.data();
+    const double* __restrict cross_heat = m_cross_heat.data();
+    const double* __restrict cross_conductance = m_cross_conductance.data();
+    for (std::uint32_t k = blocks.incomingBegin(first_block); k < blocks.incomingBegin(end_block);
+         ++k) {
+        const std::uint32_t s = incoming[k];
+        const std::uint32_t j = target[s];
+        force_out[j] -= cross_force[s];
+        torque_out[j] += cross_axis[s];
         if constexpr (kHeat) {
-            heat_out[i] = heat_in + source[i];
-            conductance_out[i] = conductance;
+            heat_out[j] -= cross_heat[s];
+            conductance_out[j] += cross_conductance[s];
+        }
+    }
+    const std::size_t begin = blocks.firstParticle(first_block);
+    const std::size_t end =
+        end_block == blocks.count() ? p.size() : blocks.firstParticle(end_block);
+    for (std::size_t i = begin; i < end; ++i) {
+        torque_out[i] = torque_out[i] * (-radius[i]);
+        if constexpr (kHeat) {
+            heat_out[i] += source[i];
         }
     }
 
@@ -354,9 +440,8 @@ void DemSolver::gatherRange(std::size_t begin, std::size_t end, bool kick,
                 double flow = 0.0;
                 if (condition.isothermal) {
                     // A wall is a body of infinite radius: R* = R_i.
-                    const double k_wall =
-                        m_conduction->wallCoefficient(p.material[i]) *
-                        std::sqrt(m_conduction->radiusFactor() * ri * g.overlap);
+                    const double k_wall = m_conduction->wallCoefficient(p.material[i]) *
+                                          std::sqrt(m_conduction->radiusFactor() * ri * g.overlap);
                     flow = k_wall * (condition.temperature - temperature[i]);
                     conductance_out[i] += k_wall;
                 }
@@ -494,8 +579,9 @@ std::size_t DemSolver::memoryBytes() const noexcept {
     for (std::size_t w = 0; w < m_wall_entry_heat.size(); ++w) {
         walls += bytes(m_wall_entry_heat[w]);
     }
-    return bytes(m_entry_force) + bytes(m_entry_torque_axis) + bytes(m_entry_conductance) +
-           bytes(m_conductance_sum) + walls + m_neighbors.memoryBytes();
+    return bytes(m_cross_force) + bytes(m_cross_axis) + bytes(m_cross_heat) +
+           bytes(m_cross_conductance) + bytes(m_conductance_sum) + walls +
+           m_neighbors.memoryBytes();
 }
 
 } // namespace tdem

@@ -43,6 +43,11 @@ struct DemSettings {
     /// spheres in free fall rebuild every few steps, where sorting at every build took 16 % of
     /// the time (100 000 spheres): every 8th build keeps that near 2 %.
     std::size_t sort_interval = 8;
+    /// Particles per block of the contact pass (PairBlocks); 0: PairBlocks::blockSize(n). The
+    /// order of each particle's force sum follows the blocks, so results depend on this (to
+    /// round-off) but not on the thread count. Tests use small blocks to exercise the entries
+    /// that cross blocks.
+    std::size_t block_size = 0;
 };
 
 /// The Rayleigh time of the smallest, fastest particle: min over particles of t_R(R, material).
@@ -54,12 +59,15 @@ double rayleighTime(const Particles& particles, std::span<const Material> materi
 ///   1. v += dt/2 a, w += dt/2 alpha           (half kick with the forces of the last step)
 ///   2. x += dt v; walls move; t += dt          (drift)
 ///   3. rebuild the neighbour list if a particle moved more than skin/2 (history carried)
-///   4. forces: each listed pair's Hertz-Mindlin force into a per-entry array (parallel), then
-///      per particle the sum over its entries in a fixed order (parallel, thread-count
-///      independent), then its wall contacts in wall order, then gravity
+///   4. forces: each block of particles (PairBlocks) adds its listed pairs' Hertz-Mindlin forces
+///      into its particles in entry order and puts those of pairs reaching a later block into
+///      slots (parallel over blocks); then each block adds the slots aimed at it in slot order,
+///      then its wall contacts in wall order, then gravity: an order fixed by the list, so the
+///      result does not depend on the thread count
 ///   5. v += dt/2 a, w += dt/2 alpha           (second half kick, in the same pass as 4's sums)
 ///   6. with conduction enabled, on every every_n_steps-th step: the heat flows, summed in 4's
-///      pass from conductances the pair loop wrote beside the forces, advance T (explicit Euler)
+///      pass from conductances the pair loop computes beside the forces, advance T (explicit
+///      Euler)
 /// Steps 1-2 are one parallel region, 4-6 another: two fork/joins per step.
 /// The contact force is evaluated with the half-step velocity (as LIGGGHTS and LAMMPS do).
 class DemSolver {
@@ -125,15 +133,24 @@ public:
         m_time = time;
         m_steps = steps;
         m_neighbors = std::move(neighbors);
+        m_neighbors.setBlockSize(m_settings.block_size);
     }
 
 private:
     void rebuildNeighbors();
     /// Steps 4-6 of step() (`kick`: 5; `heat`: 6); refresh() computes forces only.
     void forcePass(bool kick, bool heat);
-    /// The sums of forcePass() for particles [begin, end), on one thread.
+    /// The first block of thread t's share of the entries (t = threads: the block count).
+    std::size_t firstBlockOfShare(std::size_t t, std::size_t threads) const noexcept;
+    /// forcePass()'s pairs of block b: its particles' sums from the block's own entries, and
+    /// the cross entries' forces into their slots (PairBlocks), on one thread.
     template <bool kHeat>
-    void gatherRange(std::size_t begin, std::size_t end, bool kick, double& heat_ratio) noexcept;
+    void pairBlock(std::size_t b) noexcept;
+    /// The rest of forcePass() for blocks [first_block, end_block), on one thread, once every
+    /// block's pairs are done: the cross slots aimed at them, the torques, the walls, the kick.
+    template <bool kHeat>
+    void finishRange(std::size_t first_block, std::size_t end_block, bool kick,
+                     double& heat_ratio) noexcept;
     /// Throws when the last heat pass's largest dt sum_j k_ij / C_i exceeded 1; books it else.
     void finishHeatStep(double heat_dt, double heat_ratio);
     /// v += dt/2 (F/m + g), w += dt/2 T/I for particle i: the one kick formula.
@@ -154,13 +171,15 @@ private:
     std::function<void()> m_after_step;
     bool m_parallel = false;
     bool m_one_material = false; ///< every particle of material 0: the vectorised pair loop
-    // Per pair entry, recomputed every step: the force on i and n x F_t. Both bodies' torques
-    // are -R n x F_t (lever -R_i n on i, +R_j n on j with the force reversed).
-    std::vector<Vec3> m_entry_force;
-    std::vector<Vec3> m_entry_torque_axis;
+    // Per cross slot (PairBlocks), recomputed every step: the force on i and n x F_t of the
+    // slot's entry. Both bodies' torques are -R n x F_t (lever -R_i n on i, +R_j n on j with the
+    // force reversed).
+    std::vector<Vec3> m_cross_force;
+    std::vector<Vec3> m_cross_axis;
     std::vector<std::vector<Vec3>> m_wall_entry_force; ///< per wall entry, for the wall's total
     std::optional<ContactConduction> m_conduction;
-    std::vector<double> m_entry_conductance;            ///< per pair entry [W/K]
+    std::vector<double> m_cross_heat;                   ///< per cross slot, heat into i [W]
+    std::vector<double> m_cross_conductance;            ///< per cross slot [W/K]
     std::vector<double> m_conductance_sum;              ///< per particle, sum_j k_ij [W/K]
     std::vector<std::vector<double>> m_wall_entry_heat; ///< per wall entry, into the bed [W]
     std::vector<double> m_wall_heat_flow;

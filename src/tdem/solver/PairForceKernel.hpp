@@ -13,7 +13,8 @@
 namespace tdem {
 
 /// The particle arrays and list arrays the pair loop reads and writes. Restrict: the outputs
-/// (history, entry_force, entry_axis) never alias the inputs.
+/// (history, force, axis) never alias the inputs. The list arrays (neighbor, history) are indexed
+/// by entry, the chunk arrays (owner, force, axis) from the chunk's first entry.
 struct PairForceArrays {
     const Vec3* __restrict position;
     const Vec3* __restrict velocity;
@@ -21,11 +22,11 @@ struct PairForceArrays {
     const double* __restrict radius;
     const double* __restrict mass;
     const std::uint16_t* __restrict type;
-    const std::uint32_t* __restrict owner;    ///< entry -> i
     const std::uint32_t* __restrict neighbor; ///< entry -> j
     TangentialHistory* __restrict history;
-    Vec3* __restrict entry_force; ///< force on i
-    Vec3* __restrict entry_axis;  ///< n x F_t; the torque on a sphere is -R times this
+    const std::uint32_t* __restrict owner; ///< chunk entry -> i
+    Vec3* __restrict force;                ///< chunk entry: force on i
+    Vec3* __restrict axis; ///< chunk entry: n x F_t; a sphere's torque is -R times it
 };
 
 /// What the pair loop needs to also write each entry's thermal conductance (ContactConduction):
@@ -34,7 +35,7 @@ struct PairConductionArrays {
     double radius_factor = 0.0;
     const double* __restrict coefficient = nullptr; ///< g per material pair
     std::size_t materials = 0;
-    double* __restrict entry_conductance = nullptr; ///< [W/K], 0 where the spheres are apart
+    double* __restrict conductance = nullptr; ///< chunk entry [W/K], 0 where the spheres are apart
 };
 
 namespace detail {
@@ -45,7 +46,7 @@ namespace detail {
 template <bool kOneMaterial, bool kHeat>
 void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
                    const ContactTable& table, double dt, std::size_t begin,
-                   std::size_t end) noexcept {
+                   std::size_t count) noexcept {
     const Vec3* __restrict x = a.position;
     const Vec3* __restrict v = a.velocity;
     const Vec3* __restrict spin = a.spin;
@@ -53,11 +54,11 @@ void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
     const double* __restrict mass = a.mass;
     const std::uint16_t* __restrict type = a.type;
     const std::uint32_t* __restrict owner = a.owner;
-    const std::uint32_t* __restrict neighbor = a.neighbor;
-    TangentialHistory* __restrict history = a.history;
-    Vec3* __restrict entry_force = a.entry_force;
-    Vec3* __restrict entry_axis = a.entry_axis;
-    double* __restrict entry_conductance = heat.entry_conductance;
+    const std::uint32_t* __restrict neighbor = a.neighbor + begin;
+    TangentialHistory* __restrict history = a.history + begin;
+    Vec3* __restrict entry_force = a.force;
+    Vec3* __restrict entry_axis = a.axis;
+    double* __restrict entry_conductance = heat.conductance;
     const double* __restrict coefficient = heat.coefficient;
     const std::size_t materials = heat.materials;
     const double sqrt_radius_factor = std::sqrt(heat.radius_factor);
@@ -65,7 +66,7 @@ void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
     const ContactConstants single = table.constants(0, 0);
     const Vec3 zero{};
 #pragma GCC ivdep
-    for (std::size_t e = begin; e < end; ++e) {
+    for (std::size_t e = 0; e < count; ++e) {
         const std::uint32_t i = owner[e];
         const std::uint32_t j = neighbor[e];
         const Vec3 d = x[i] - x[j];
@@ -87,9 +88,8 @@ void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
                                   r_eff, mi * mj * (distance * reach * q)};
         TangentialHistory h = history[e];
         const double sqrt_r_eff = std::sqrt(r_eff);
-        const ContactForce c =
-            hertzMindlin(kOneMaterial ? single : table.constants(type[i], type[j]), k,
-                         sqrt_r_eff, dt, h);
+        const ContactForce c = hertzMindlin(
+            kOneMaterial ? single : table.constants(type[i], type[j]), k, sqrt_r_eff, dt, h);
         history[e].spring_force = select(touching, h.spring_force, zero);
         history[e].overlap = touching ? h.overlap : 0.0;
         entry_force[e] = select(touching, c.force, zero);
@@ -97,8 +97,8 @@ void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
         if constexpr (kHeat) {
             // ConductanceGraph's contact radius a = sqrt(factor R* delta), from the square roots
             // the force already took (the same to an ulp or two; NaN where apart, not selected).
-            const double g = kOneMaterial ? single_coefficient
-                                          : coefficient[type[i] * materials + type[j]];
+            const double g =
+                kOneMaterial ? single_coefficient : coefficient[type[i] * materials + type[j]];
             const double contact_radius =
                 sqrt_radius_factor * sqrt_r_eff * std::sqrt(reach - distance);
             entry_conductance[e] = touching ? g * contact_radius : 0.0;
@@ -108,23 +108,23 @@ void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
 
 } // namespace detail
 
-/// Entries [begin, end): evaluates each pair, advances its history, and writes its force and
-/// torque axis (zeros and a cleared history when the spheres are apart). Every entry is written
-/// from its own pair only, so the result is the same however the entries are split between
-/// threads. The loop is flat over entries and branch-free (hertzMindlin selects rather than
-/// branches), so with one particle material it compiles to AVX-512 with gathers: eight entries
-/// per instruction, the same numbers as a scalar loop. `one_material`: all particles are of
-/// material 0. `heat`: with an entry_conductance array, also each entry's conductance.
+/// Entries [begin, begin + count), a chunk of a few dozen: evaluates each pair, advances its
+/// history, and writes its force and torque axis into the chunk arrays (zeros and a cleared
+/// history when the spheres are apart). Every entry is written from its own pair only. The loop
+/// is flat over entries and branch-free (hertzMindlin selects rather than branches), so with one
+/// particle material it compiles to AVX-512 with gathers: eight entries per instruction, the
+/// same numbers as a scalar loop. `one_material`: all particles are of material 0. `heat`: with
+/// a conductance array, also each entry's conductance.
 inline void pairForces(const PairForceArrays& a, const PairConductionArrays& heat,
-                       const ContactTable& table, double dt, std::size_t begin, std::size_t end,
+                       const ContactTable& table, double dt, std::size_t begin, std::size_t count,
                        bool one_material) noexcept {
-    const bool with_heat = heat.entry_conductance != nullptr;
+    const bool with_heat = heat.conductance != nullptr;
     if (one_material) {
-        with_heat ? detail::pairForceLoop<true, true>(a, heat, table, dt, begin, end)
-                  : detail::pairForceLoop<true, false>(a, heat, table, dt, begin, end);
+        with_heat ? detail::pairForceLoop<true, true>(a, heat, table, dt, begin, count)
+                  : detail::pairForceLoop<true, false>(a, heat, table, dt, begin, count);
     } else {
-        with_heat ? detail::pairForceLoop<false, true>(a, heat, table, dt, begin, end)
-                  : detail::pairForceLoop<false, false>(a, heat, table, dt, begin, end);
+        with_heat ? detail::pairForceLoop<false, true>(a, heat, table, dt, begin, count)
+                  : detail::pairForceLoop<false, false>(a, heat, table, dt, begin, count);
     }
 }
 

@@ -119,21 +119,29 @@ DenseBed makeDenseBed(const DenseBedSpec& spec, const DenseBedLog& log) {
     // Stiffen in x10 stages. Each shrinks the equilibrium overlaps by 10^(2/3) ~ 4.6 and releases
     // ~10x the stored elastic energy; kinetic-energy damping takes it out while the column expands
     // to its new equilibrium. That takes about one period of the column's slowest (compression)
-    // mode, ~900 steps at 5e6 Pa, growing as E^(1/6) in steps (period ~ E^(-1/3), dt ~ E^(-1/2)):
-    // each stage gets two.
+    // mode, ~900 steps at 5e6 Pa for the paper's 70 R column, growing as E^(1/6) in steps (period
+    // ~ E^(-1/3), dt ~ E^(-1/2)) and with the column's height (a wave crosses it): each stage gets
+    // two periods. Without the height factor a 100 000-sphere column (1.8 m, 900 R) kept ten times
+    // its equilibrium elastic energy at every stage and sprang apart when frozen.
+    double top = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        top = std::max(top, p.position[i].z + p.radius[i]);
+    }
+    const double column_factor = std::max(1.0, top / (80.0 * spec.radius));
     for (double e = 10.0 * soft.youngs_modulus; e <= spec.youngs_modulus * (1.0 + 1e-12);
          e *= 10.0) {
         Material stage = soft;
         stage.youngs_modulus = e;
-        const auto stage_steps =
-            static_cast<std::uint64_t>(1800.0 * std::pow(e / soft.youngs_modulus, 1.0 / 6.0));
+        const auto stage_steps = static_cast<std::uint64_t>(
+            column_factor * 1800.0 * std::pow(e / soft.youngs_modulus, 1.0 / 6.0));
         steps += relax(p, bed.walls, stage, 0.0, stage_steps, stage_steps, true, log);
     }
     // Stopping all particles also stops the few that are still falling into contact (gaps of a
     // few overlaps); let them land with the real damping before the bed is frozen.
     Material last = soft;
     last.youngs_modulus = spec.youngs_modulus;
-    steps += relax(p, bed.walls, last, 0.0, 6000, 6000, false, log);
+    const auto landing_steps = static_cast<std::uint64_t>(column_factor * 6000.0);
+    steps += relax(p, bed.walls, last, 0.0, landing_steps, landing_steps, false, log);
     stopAll(p);
     std::fill(p.force.begin(), p.force.end(), Vec3{});
     std::fill(p.torque.begin(), p.torque.end(), Vec3{});

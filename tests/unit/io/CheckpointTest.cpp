@@ -80,7 +80,6 @@ std::vector<std::string> stateBytes(FallingBed& bed) {
     state.push_back(bytesOf(list.row_start));
     state.push_back(bytesOf(list.neighbor));
     state.push_back(bytesOf(list.history));
-    state.push_back(bytesOf(list.incoming_entry));
     for (const auto& entries : list.walls) {
         state.push_back(bytesOf(entries.particle));
         state.push_back(bytesOf(entries.history));
@@ -215,11 +214,11 @@ TEST_F(CheckpointFile, WrongMagicAndVersion) {
     expectContains(readError(wrong), "not a tdem checkpoint");
     expectContains(readError("x = 1\n"), "not a tdem checkpoint");
     std::string future = bytes;
-    const std::uint32_t version = 2;
+    const std::uint32_t version = 3;
     std::memcpy(future.data() + 8, &version, 4);
     const std::string message = readError(future);
-    expectContains(message, "unsupported checkpoint version 2");
-    expectContains(message, "reads version 1");
+    expectContains(message, "unsupported checkpoint version 3");
+    expectContains(message, "reads version 2");
 }
 
 TEST_F(CheckpointFile, InconsistentSizesAndAbsurdCounts) {

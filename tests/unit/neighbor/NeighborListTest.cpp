@@ -1,5 +1,6 @@
 #include "tdem/neighbor/NeighborList.hpp"
 
+#include "BlockCheck.hpp"
 #include "BruteForce.hpp"
 #include "SingleThreadScope.hpp"
 #include "tdem/core/Error.hpp"
@@ -78,19 +79,7 @@ void expectMatchesBruteForce(const NeighborList& list, const Particles& p, const
     }
     EXPECT_EQ(listedPairs(list), test::bruteForcePairs(p, skin));
 
-    // Transpose, built here by scanning all entries in order.
-    std::vector<std::vector<std::uint32_t>> incoming(n);
-    for (std::uint32_t e = 0; e < list.neighbor.size(); ++e) {
-        incoming[list.neighbor[e]].push_back(e);
-    }
-    ASSERT_EQ(list.incoming_start.size(), n + 1);
-    ASSERT_EQ(list.incoming_entry.size(), list.neighbor.size());
-    for (std::size_t j = 0; j < n; ++j) {
-        const std::vector<std::uint32_t> got(list.incoming_entry.begin() + list.incoming_start[j],
-                                             list.incoming_entry.begin() +
-                                                 list.incoming_start[j + 1]);
-        ASSERT_EQ(got, incoming[j]) << "incoming list of particle " << j;
-    }
+    test::expectBlocksMatch(list);
 
     ASSERT_EQ(list.walls.size(), walls.size());
     const double plate_z = plateHeight(walls);

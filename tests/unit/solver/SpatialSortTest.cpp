@@ -1,3 +1,4 @@
+#include "../neighbor/BlockCheck.hpp"
 #include "../neighbor/SingleThreadScope.hpp"
 #include "tdem/geometry/Wall.hpp"
 #include "tdem/solver/DemSolver.hpp"
@@ -156,15 +157,9 @@ TEST(SpatialSort, IsAPureRelabellingHistoriesIncluded) {
         const TangentialHistory& now = after.wall.at(key);
         EXPECT_TRUE(sameBits(now.spring_force, h.spring_force) && sameBits(now.overlap, h.overlap));
     }
-    // The transpose and the wall lists stay ascending (the gather order depends on it).
-    for (std::uint32_t i = 0; i < p.size(); ++i) {
-        for (std::uint32_t k = list.incoming_start[i]; k < list.incoming_start[i + 1]; ++k) {
-            EXPECT_EQ(list.neighbor[list.incoming_entry[k]], i);
-            if (k > list.incoming_start[i]) {
-                EXPECT_LT(list.incoming_entry[k - 1], list.incoming_entry[k]);
-            }
-        }
-    }
+    // The blocks follow the new rows and the wall lists stay ascending (the sums' order
+    // depends on both).
+    test::expectBlocksMatch(list);
     for (const NeighborList::WallEntries& entries : list.walls) {
         EXPECT_TRUE(std::is_sorted(entries.particle.begin(), entries.particle.end()));
     }

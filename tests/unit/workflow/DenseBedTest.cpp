@@ -158,7 +158,8 @@ TEST(Benchmark, ReportsWhatAnIndependentRunOfTheSameStepsGives) {
     const auto n = static_cast<double>(p.size());
     std::size_t least_bytes = 0;
     p.forEachArray([&](const auto& a) { least_bytes += a.size() * sizeof(a.front()); });
-    least_bytes += solver.neighbors().pairEntries() * (2 * sizeof(Vec3) + sizeof(std::uint32_t));
+    least_bytes += solver.neighbors().pairEntries() *
+                   (sizeof(TangentialHistory) + sizeof(std::uint32_t));
     double kinetic = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         const Vec3& v = p.velocity[i];

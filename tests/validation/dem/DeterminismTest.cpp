@@ -45,6 +45,8 @@ struct State {
     std::size_t builds = 0;
     std::size_t pair_contacts = 0; ///< summed over snapshots every 100 steps
     std::size_t wall_contacts = 0;
+    std::size_t cross_slots = 0; ///< at the end (PairBlocks)
+    std::size_t entries = 0;     ///< list entries at the end
 };
 
 struct FallOptions {
@@ -52,6 +54,7 @@ struct FallOptions {
     double skin = 0.0;     ///< DemSettings' (0: the default, which grows while spheres are fast)
     double max_skin = 0.0; ///< DemSettings'
     std::size_t sort_interval = 1;
+    std::size_t block_size = 0; ///< DemSettings'
 };
 
 State fall(const FallOptions& o) {
@@ -68,6 +71,7 @@ State fall(const FallOptions& o) {
     settings.skin = o.skin;
     settings.max_skin = o.max_skin;
     settings.sort_interval = o.sort_interval;
+    settings.block_size = o.block_size;
     DemSolver solver(p, walls, materials, settings);
     State state;
     PairContacts pairs;
@@ -83,19 +87,12 @@ State fall(const FallOptions& o) {
     state.velocity = p.velocity;
     state.angular_velocity = p.angular_velocity;
     state.builds = solver.neighbors().builds();
+    state.cross_slots = solver.neighbors().blocks().slots();
+    state.entries = solver.neighbors().pairEntries();
     return state;
 }
 
-TEST(Determinism, OneAndTwoThreadsGiveBitwiseIdenticalState) {
-    // Every force is summed in a fixed order (per-entry forces, then per-particle gathers in
-    // ascending entry order), so the thread count must not change a single bit.
-    const State one = fall({1});
-    const State two = fall({2});
-    // The run must exercise what could break determinism: contacts with friction and damping,
-    // wall contacts and neighbour-list rebuilds.
-    EXPECT_GT(one.builds, 5u); // seed 2024 gives 74 builds, 113 and 44 contacts
-    EXPECT_GT(one.pair_contacts, 50u);
-    EXPECT_GT(one.wall_contacts, 20u);
+void expectSameState(const State& one, const State& two) {
     ASSERT_EQ(one.position.size(), two.position.size());
     std::size_t mismatches = 0;
     for (std::size_t i = 0; i < one.position.size(); ++i) {
@@ -105,6 +102,33 @@ TEST(Determinism, OneAndTwoThreadsGiveBitwiseIdenticalState) {
     }
     EXPECT_EQ(mismatches, 0u);
     EXPECT_EQ(one.builds, two.builds);
+}
+
+TEST(Determinism, OneAndTwoThreadsGiveBitwiseIdenticalState) {
+    // Every force is summed in a fixed order (a block's own entries in entry order, then the
+    // cross slots aimed at it in slot order, see PairBlocks), so the thread count must not
+    // change a single bit. 250 spheres are one block by default: this is the order within one.
+    const State one = fall({1});
+    const State two = fall({2});
+    // The run must exercise what could break determinism: contacts with friction and damping,
+    // wall contacts and neighbour-list rebuilds.
+    EXPECT_GT(one.builds, 5u); // seed 2024 gives 74 builds, 113 and 44 contacts
+    EXPECT_GT(one.pair_contacts, 50u);
+    EXPECT_GT(one.wall_contacts, 20u);
+    expectSameState(one, two);
+}
+
+TEST(Determinism, OneAndTwoThreadsAgreeBitwiseWhenManyEntriesCrossBlocks) {
+    // Blocks of 16 spheres: 40 % of the pairs join two blocks, so their forces travel through the
+    // cross slots, and the two threads' blocks meet in many spheres' sums.
+    FallOptions o;
+    o.block_size = 16;
+    const State one = fall(o);
+    o.threads = 2;
+    const State two = fall(o);
+    EXPECT_GT(4 * one.cross_slots, one.entries);
+    EXPECT_GT(one.cross_slots, 30u);
+    expectSameState(one, two);
 }
 
 TEST(Determinism, TheSkinChangesTheWorkNotTheResult) {

@@ -69,6 +69,7 @@ struct HeatRun {
     double stored_change = 0.0;
     double total_capacity = 0.0; ///< sum_i C_i [J/K]
     HeatBalance balance;
+    std::size_t cross_slots = 0; ///< at the end (PairBlocks)
 };
 
 struct Options {
@@ -78,6 +79,7 @@ struct Options {
     bool fused = true;
     int threads = 1;
     double source = 0.0;
+    std::size_t block_size = 0; ///< DemSettings'
 };
 
 HeatRun run(const Options& o, std::uint64_t steps) {
@@ -89,6 +91,7 @@ HeatRun run(const Options& o, std::uint64_t steps) {
     DemSettings settings;
     settings.dt = 0.2 * rayleighTime(p, m);
     settings.parallel_threshold = 0; // small, but every loop runs on all threads
+    settings.block_size = o.block_size;
     DemSolver solver(p, walls, m, settings);
     std::fill(p.heat_source.begin(), p.heat_source.end(), o.source);
     HeatRun r;
@@ -122,6 +125,7 @@ HeatRun run(const Options& o, std::uint64_t steps) {
         r.total_capacity += c;
     }
     r.balance = o.fused ? solver.conduction()->balance() : heat.balance();
+    r.cross_slots = solver.neighbors().blocks().slots();
     return r;
 }
 
@@ -182,6 +186,15 @@ TEST(ContactConduction, MatchesTheStaticNetworkWithTwoMaterials) {
     expectSameTemperatures(o);
 }
 
+TEST(ContactConduction, MatchesTheStaticNetworkWhenManyEntriesCrossBlocks) {
+    // Blocks of 16 spheres: many pairs' heat flows travel through the cross slots.
+    Options o;
+    o.block_size = 16;
+    o.two_materials = true;
+    expectSameTemperatures(o);
+    EXPECT_GT(run(o, 200).cross_slots, 100u);
+}
+
 TEST(ContactConduction, BooksCloseWithSourcesAndAHotFloor) {
     Options o;
     o.source = 0.05; // [W] per particle
@@ -204,6 +217,15 @@ TEST(ContactConduction, TemperaturesDoNotDependOnTheThreadCount) {
     const HeatRun b = run(two, 1000);
     EXPECT_EQ(a.temperature, b.temperature); // bit for bit
     EXPECT_EQ(a.balance.wall_heat_in, b.balance.wall_heat_in);
+    // And with blocks of 16, where the two threads' blocks meet in most spheres' sums.
+    one.block_size = 16;
+    two.block_size = 16;
+    const HeatRun c = run(one, 1000);
+    const HeatRun d = run(two, 1000);
+    EXPECT_GT(c.cross_slots, 50u);
+    EXPECT_EQ(c.temperature, d.temperature);
+    EXPECT_EQ(c.position, d.position);
+    EXPECT_EQ(c.balance.wall_heat_in, d.balance.wall_heat_in);
 }
 
 TEST(ContactConduction, OneStepOfTwoTouchingSpheresAndAWallByHand) {
@@ -247,8 +269,7 @@ TEST(ContactConduction, OneStepOfTwoTouchingSpheresAndAWallByHand) {
             EXPECT_NEAR(p.temperature[0], t0, 1e-11 * (t0 - 300.0) + 1e-13);
             EXPECT_NEAR(p.temperature[1], t1, 1e-11 * (350.0 - t1) + 1e-13);
             EXPECT_NEAR(solver.conduction()->balance().wall_heat_flow[*walls.find("bottom")],
-                        k_wall * 200.0,
-                        1e-11 * k_wall * 200.0);
+                        k_wall * 200.0, 1e-11 * k_wall * 200.0);
         }
     }
 }
