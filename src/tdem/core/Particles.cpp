@@ -28,7 +28,6 @@ void Particles::setDerived(std::span<const Material> materials) {
         }
         const Material& m = materials[material[i]];
         mass[i] = m.density * sphereVolume(radius[i]);
-        inv_mass[i] = 1.0 / mass[i];
         inv_inertia[i] = 1.0 / (0.4 * mass[i] * radius[i] * radius[i]);
         heat_capacity[i] = mass[i] * m.heat_capacity;
     }

@@ -19,23 +19,22 @@ namespace tdem {
 class Particles {
 public:
     // Identity and state.
-    std::vector<std::uint32_t> id;        ///< global id, stable across sorting and ranks
-    std::vector<std::uint16_t> material;  ///< index into the material table
-    std::vector<Vec3> position;           ///< [m]
-    std::vector<Vec3> velocity;           ///< [m/s]
-    std::vector<Vec3> angular_velocity;   ///< [rad/s]
-    std::vector<double> radius;           ///< [m]
-    std::vector<double> temperature;      ///< [K]
-    std::vector<double> heat_source;      ///< volumetric-free source per particle [W]
+    std::vector<std::uint32_t> id;       ///< global id, stable across sorting and ranks
+    std::vector<std::uint16_t> material; ///< index into the material table
+    std::vector<Vec3> position;          ///< [m]
+    std::vector<Vec3> velocity;          ///< [m/s]
+    std::vector<Vec3> angular_velocity;  ///< [rad/s]
+    std::vector<double> radius;          ///< [m]
+    std::vector<double> temperature;     ///< [K]
+    std::vector<double> heat_source;     ///< volumetric-free source per particle [W]
     // Derived from radius and material by setDerived().
-    std::vector<double> mass;             ///< [kg]
-    std::vector<double> inv_mass;         ///< [1/kg]
-    std::vector<double> inv_inertia;      ///< 1 / (2/5 m R^2) [1/(kg m^2)]
-    std::vector<double> heat_capacity;    ///< C = m c_p [J/K]
+    std::vector<double> mass;          ///< [kg]
+    std::vector<double> inv_inertia;   ///< 1 / (2/5 m R^2) [1/(kg m^2)]; 1/m = 2/5 R^2 times it
+    std::vector<double> heat_capacity; ///< C = m c_p [J/K]
     // Per-step accumulators.
-    std::vector<Vec3> force;              ///< [N]
-    std::vector<Vec3> torque;             ///< [N m]
-    std::vector<double> heat_flow;        ///< net heat into the particle [W]
+    std::vector<Vec3> force;       ///< [N]
+    std::vector<Vec3> torque;      ///< [N m]
+    std::vector<double> heat_flow; ///< net heat into the particle [W]
 
     template <class F>
     void forEachArray(F&& f) {
@@ -75,7 +74,6 @@ private:
         f(self.temperature);
         f(self.heat_source);
         f(self.mass);
-        f(self.inv_mass);
         f(self.inv_inertia);
         f(self.heat_capacity);
         f(self.force);

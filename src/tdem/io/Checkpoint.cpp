@@ -270,7 +270,8 @@ void writePayload(ByteWriter& out, const CheckpointHeader& header, const DemSolv
         out.array(entries.particle);
         out.array(entries.history);
     }
-    out.array(reference.positions);
+    out.value(reference.moved);
+    out.value(reference.extent);
     out.array(reference.wall_points);
     out.tag("END.");
 }
@@ -315,8 +316,14 @@ void checkNeighbors(ByteReader& in, const Checkpoint& c) {
             in.fail("the contact list of wall '" + c.walls[w].name + "' is inconsistent");
         }
     }
-    if (c.reference.positions.size() != n || c.reference.wall_points.size() != c.walls.size()) {
-        in.fail("the rebuild reference does not match the particle and wall counts");
+    if (!(c.reference.moved >= 0.0 && c.reference.moved <= c.reference.skin) ||
+        !(c.reference.extent >= 0.0) || !std::isfinite(c.reference.extent)) {
+        in.fail("the rebuild reference (displacement bound " + std::to_string(c.reference.moved) +
+                " m, extent " + std::to_string(c.reference.extent) +
+                " m) is not valid for the skin " + std::to_string(c.reference.skin) + " m");
+    }
+    if (c.reference.wall_points.size() != c.walls.size()) {
+        in.fail("the rebuild reference does not match the wall count");
     }
 }
 
@@ -391,7 +398,8 @@ void readPayload(ByteReader& in, Checkpoint& c) {
         entries.history = in.array<TangentialHistory>("wall contact histories");
         list.walls.push_back(std::move(entries));
     }
-    c.reference.positions = in.array<Vec3>("reference positions");
+    c.reference.moved = in.value<double>();
+    c.reference.extent = in.value<double>();
     c.reference.wall_points = in.array<Vec3>("reference wall points");
     in.section("END.", "end");
     if (!in.atEnd()) {
@@ -512,7 +520,8 @@ void checkFits(const std::filesystem::path& path, const Checkpoint& c, DemSolver
     if (!(c.gravity == solver.settings().gravity)) {
         mismatch(path, "gravity differs");
     }
-    if (c.reference.skin < solver.settings().skin || c.reference.skin > solver.settings().max_skin) {
+    if (c.reference.skin < solver.settings().skin ||
+        c.reference.skin > solver.settings().max_skin) {
         mismatch(path, "the neighbour skin is outside this case's range");
     }
 }

@@ -26,7 +26,11 @@ void NeighborList::build(const Particles& particles, const Walls& walls_in, doub
     m_blocks.build(row_start, neighbor, m_block_size);
     releaseScratch();
     buildWalls(particles, walls_in);
-    m_reference_positions = particles.position;
+    m_moved = 0.0;
+    m_extent = 0.0;
+    for (const Vec3& x : particles.position) {
+        m_extent = std::max({m_extent, std::abs(x.x), std::abs(x.y), std::abs(x.z)});
+    }
     m_reference_wall_points.resize(walls_in.size());
     for (std::size_t w = 0; w < walls_in.size(); ++w) {
         m_reference_wall_points[w] = wallAnchor(walls_in.walls[w]);
@@ -34,23 +38,12 @@ void NeighborList::build(const Particles& particles, const Walls& walls_in, doub
     ++m_builds;
 }
 
-bool NeighborList::needsRebuild(const Particles& particles, const Walls& walls_in) const noexcept {
-    const std::size_t n = particles.size();
-    if (m_reference_positions.size() != n || m_reference_wall_points.size() != walls_in.size()) {
+bool NeighborList::needsRebuild(std::size_t particle_count, const Walls& walls_in) const noexcept {
+    if (row_start.size() != particle_count + 1 ||
+        m_reference_wall_points.size() != walls_in.size()) {
         return true;
     }
-    double max_move2 = 0.0;
-#pragma omp parallel for reduction(max : max_move2) schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        max_move2 = std::max(max_move2, norm2(particles.position[i] - m_reference_positions[i]));
-    }
-    return needsRebuild(std::sqrt(max_move2), walls_in);
-}
-
-bool NeighborList::needsRebuild(double max_move, const Walls& walls_in) const noexcept {
-    if (m_reference_wall_points.size() != walls_in.size()) {
-        return true;
-    }
+    const double max_move = m_moved;
     if (2.0 * max_move > m_skin) {
         return true;
     }
@@ -197,13 +190,6 @@ void NeighborList::permute(std::span<const std::uint32_t> order) {
         }
         entries = std::move(sorted);
     }
-    if (m_reference_positions.size() == n) {
-        std::vector<Vec3> positions(n);
-        for (std::size_t k = 0; k < n; ++k) {
-            positions[k] = m_reference_positions[order[k]];
-        }
-        m_reference_positions.swap(positions);
-    }
 }
 
 void NeighborList::releaseScratch() {
@@ -254,10 +240,9 @@ std::size_t heapBytes(const std::vector<T>& v) noexcept {
 
 std::size_t NeighborList::memoryBytes() const noexcept {
     std::size_t bytes = heapBytes(row_start) + heapBytes(neighbor) + heapBytes(history) +
-                        heapBytes(walls) + heapBytes(m_reference_positions) +
-                        heapBytes(m_reference_wall_points) + m_blocks.memoryBytes() +
-                        heapBytes(m_old_row_start) + heapBytes(m_old_neighbor) +
-                        heapBytes(m_old_history);
+                        heapBytes(walls) + heapBytes(m_reference_wall_points) +
+                        m_blocks.memoryBytes() + heapBytes(m_old_row_start) +
+                        heapBytes(m_old_neighbor) + heapBytes(m_old_history);
     for (const WallEntries& w : walls) {
         bytes += heapBytes(w.particle) + heapBytes(w.history);
     }

@@ -24,8 +24,11 @@ namespace tdem {
 /// particles whose surface is within `skin` of it, ascending.
 ///
 /// The list stays valid while no particle has moved more than skin/2 and no particle plus wall
-/// displacement exceeds the skin (needsRebuild()); rebuilding carries the history of every pair
-/// that is still listed, so contacts survive rebuilds.
+/// displacement exceeds the skin (needsRebuild()). The particles' displacement is bounded by the
+/// path of the fastest one, summed step by step (addStep()), not measured against stored
+/// positions: that costs no memory per particle, and a bed at rest still keeps its list for
+/// tens of thousands of steps. Rebuilding carries the history of every pair that is still
+/// listed, so contacts survive rebuilds.
 class NeighborList {
 public:
     struct WallEntries {
@@ -39,12 +42,17 @@ public:
     std::vector<WallEntries> walls;
 
     void build(const Particles& particles, const Walls& walls_in, double skin);
-    bool needsRebuild(const Particles& particles, const Walls& walls_in) const noexcept;
-    /// The same test given the largest particle displacement since the last build, for callers
-    /// that measure it in a pass they make anyway.
-    bool needsRebuild(double max_displacement, const Walls& walls_in) const noexcept;
-    /// Particle positions at the last build.
-    const std::vector<Vec3>& referencePositions() const noexcept { return m_reference_positions; }
+    /// Records a step in which no particle moved farther than `max_step` [m] (the fastest one's
+    /// |v| dt): the bound on every displacement since the build grows by that and the step's
+    /// rounding.
+    void addStep(double max_step) noexcept {
+        m_moved += max_step + kRoundingPerStep * (m_extent + m_moved);
+    }
+    /// True when the list may miss a contact: never built for `particle_count` particles or for
+    /// these walls, 2 moved() > skin, or moved() plus a wall's displacement > skin.
+    bool needsRebuild(std::size_t particle_count, const Walls& walls_in) const noexcept;
+    /// The bound on any particle's displacement since the last build [m].
+    double moved() const noexcept { return m_moved; }
 
     /// Relabels the list after the particles were reordered by Particles::permute(order) (new
     /// index k = old order[k]): rows, histories, wall entries and reference positions follow
@@ -71,17 +79,19 @@ public:
     struct Reference {
         double skin = 0.0;
         std::size_t builds = 0;
-        std::vector<Vec3> positions;
+        double moved = 0.0;  ///< moved()
+        double extent = 0.0; ///< largest |coordinate| at the build [m]
         std::vector<Vec3> wall_points;
     };
     Reference reference() const {
-        return {m_skin, m_builds, m_reference_positions, m_reference_wall_points};
+        return {m_skin, m_builds, m_moved, m_extent, m_reference_wall_points};
     }
     /// Puts back a saved reference (after the public arrays were put back); does not rebuild.
     void restoreReference(Reference saved) {
         m_skin = saved.skin;
         m_builds = saved.builds;
-        m_reference_positions = std::move(saved.positions);
+        m_moved = saved.moved;
+        m_extent = saved.extent;
         m_reference_wall_points = std::move(saved.wall_points);
         m_blocks.build(row_start, neighbor, m_block_size);
     }
@@ -91,10 +101,15 @@ private:
     void releaseScratch();
     void buildWalls(const Particles& particles, const Walls& walls_in);
 
+    /// x += v dt rounds each coordinate by half an ulp: a step can move a particle that much
+    /// farther than |v| dt, relative to the coordinates' size (sqrt(3) 2^-53, with margin).
+    static constexpr double kRoundingPerStep = 0x1p-51;
+
     double m_skin = 0.0;
     std::size_t m_builds = 0;
+    double m_moved = 0.0;
+    double m_extent = 0.0;
     CellGrid m_grid;
-    std::vector<Vec3> m_reference_positions;
     std::vector<Vec3> m_reference_wall_points;
     PairBlocks m_blocks;
     std::size_t m_block_size = 0;

@@ -145,22 +145,19 @@ void DemSolver::step() {
     const std::size_t n = m_particles.localCount();
     auto& x = m_particles.position;
     const auto& v = m_particles.velocity;
-    const std::vector<Vec3>& reference = m_neighbors.referencePositions();
-    const bool known = reference.size() == n;
-    // Half kick, drift and the displacement since the last list build, in one pass.
-    double max_move2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : max_move2) if (m_parallel)
+    // Half kick, drift and the fastest particle's step, in one pass.
+    double max_speed2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : max_speed2) if (m_parallel)
     for (std::size_t i = 0; i < n; ++i) {
         kickOne(i, half_dt);
         x[i] += v[i] * dt;
-        if (known) {
-            max_move2 = std::max(max_move2, norm2(x[i] - reference[i]));
-        }
+        max_speed2 = std::max(max_speed2, norm2(v[i]));
     }
     m_walls.move(dt);
     m_time += dt;
     ++m_steps;
-    if (!known || m_neighbors.needsRebuild(std::sqrt(max_move2), m_walls)) {
+    m_neighbors.addStep(std::sqrt(max_speed2) * dt);
+    if (m_neighbors.needsRebuild(m_particles.size(), m_walls)) {
         rebuildNeighbors();
     }
     forcePass(true, m_conduction && m_steps % m_conduction->everyNSteps() == 0);

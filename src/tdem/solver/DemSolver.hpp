@@ -153,10 +153,13 @@ private:
                      double& heat_ratio) noexcept;
     /// Throws when the last heat pass's largest dt sum_j k_ij / C_i exceeded 1; books it else.
     void finishHeatStep(double heat_dt, double heat_ratio);
-    /// v += dt/2 (F/m + g), w += dt/2 T/I for particle i: the one kick formula.
+    /// v += dt/2 (F/m + g), w += dt/2 T/I for particle i: the one kick formula. 1/m is
+    /// 2/5 R^2 / I: multiplications, where a stored 1/m would cost 8 bytes per particle and 1/m
+    /// from m a division.
     void kickOne(std::size_t i, double half_dt) noexcept {
         Particles& p = m_particles;
-        p.velocity[i] += (p.force[i] * p.inv_mass[i] + m_settings.gravity) * half_dt;
+        const double inv_mass = 0.4 * p.radius[i] * p.radius[i] * p.inv_inertia[i];
+        p.velocity[i] += (p.force[i] * inv_mass + m_settings.gravity) * half_dt;
         p.angular_velocity[i] += p.torque[i] * (p.inv_inertia[i] * half_dt);
     }
 

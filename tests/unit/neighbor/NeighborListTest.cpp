@@ -141,11 +141,13 @@ TEST(NeighborList, RejectsNonPositiveSkin) {
 }
 
 TEST(NeighborList, NeedsRebuildExactlyWhenItsGuaranteeCouldBreak) {
-    // Random walk of every particle plus a descending plate. Between rebuilds the list must hold
-    // every pair closer than R_i + R_j + skin - 2 max_move and every particle closer than
-    // skin - max_move - plate_move to a wall (triangle inequality; this includes every touching
-    // contact), and needsRebuild() must say true exactly when 2 max_move > skin or
-    // max_move + plate_move > skin.
+    // Random walk of every particle plus a descending plate, each step reported to the list as
+    // its largest particle step. Between rebuilds the list must hold every pair closer than
+    // R_i + R_j + skin - 2 max_move and every particle closer than skin - max_move - plate_move
+    // to a wall (triangle inequality; this includes every touching contact), where max_move is
+    // the sum of the steps' largest moves (which bounds every displacement, checked), and
+    // needsRebuild() must say true exactly when 2 max_move > skin or max_move + plate_move >
+    // skin.
     const test::SingleThreadScope serial;
     Particles p = containerCloud(300, 21);
     Walls walls = cylinderContainer(kContainerRadius, kPlateHeight);
@@ -163,26 +165,31 @@ TEST(NeighborList, NeedsRebuildExactlyWhenItsGuaranteeCouldBreak) {
     const double margin = 1e-15;
     std::size_t checked_steps = 0;
     std::size_t touching_checked = 0;
+    double max_move = 0.0;
     for (int s = 0; s < 400; ++s) {
+        double largest_step2 = 0.0;
         for (std::size_t i = 0; i + 1 < p.size(); ++i) {
-            p.position[i] += Vec3{step(rng), step(rng), step(rng)};
+            const Vec3 move{step(rng), step(rng), step(rng)};
+            p.position[i] += move;
+            largest_step2 = std::max(largest_step2, norm2(move));
         }
         walls.move(dt);
-        double max_move2 = 0.0;
+        list.addStep(std::sqrt(largest_step2));
+        max_move += std::sqrt(largest_step2);
         for (std::size_t i = 0; i < p.size(); ++i) {
-            max_move2 = std::max(max_move2, norm2(p.position[i] - reference[i]));
+            ASSERT_LE(norm(p.position[i] - reference[i]), list.moved()) << "step " << s;
         }
-        const double max_move = std::sqrt(max_move2);
+        EXPECT_NEAR(list.moved(), max_move, 1e-10 * max_move); // the rounding allowance only
         const double plate_move = std::abs(plateHeight(walls) - reference_plate);
         const bool must_rebuild = 2.0 * max_move > skin || max_move + plate_move > skin;
-        ASSERT_EQ(list.needsRebuild(p, walls), must_rebuild) << "step " << s;
-        // The solver's form, with the displacement it measured in its drift pass.
-        ASSERT_EQ(list.needsRebuild(max_move, walls), must_rebuild) << "step " << s;
+        ASSERT_EQ(list.needsRebuild(p.size(), walls), must_rebuild) << "step " << s;
         if (must_rebuild) {
             list.build(p, walls, skin);
             expectMatchesBruteForce(list, p, walls, skin);
+            EXPECT_EQ(list.moved(), 0.0);
             reference = p.position;
             reference_plate = plateHeight(walls);
+            max_move = 0.0;
             continue;
         }
         ++checked_steps;
@@ -222,9 +229,9 @@ TEST(NeighborList, NeedsRebuildWhenParticleCountChanges) {
     const Walls walls = cylinderContainer(kContainerRadius, kPlateHeight);
     NeighborList list;
     list.build(p, walls, 0.0002);
-    EXPECT_FALSE(list.needsRebuild(p, walls));
+    EXPECT_FALSE(list.needsRebuild(p.size(), walls));
     p.add({0.0, 0.0, 0.005}, 0.001);
-    EXPECT_TRUE(list.needsRebuild(p, walls));
+    EXPECT_TRUE(list.needsRebuild(p.size(), walls));
 }
 
 TEST(NeighborList, RebuildCarriesHistoryOfPairsStillListed) {

@@ -69,7 +69,6 @@ struct StateById {
     /// (id of the row's particle, id of the neighbour) -> spring force on the first, overlap
     std::map<std::pair<std::uint32_t, std::uint32_t>, TangentialHistory> pair;
     std::map<std::pair<std::size_t, std::uint32_t>, TangentialHistory> wall; ///< (wall, id)
-    std::map<std::uint32_t, Vec3> reference;
 };
 
 StateById stateById(const DemSolver& solver) {
@@ -83,10 +82,8 @@ StateById stateById(const DemSolver& solver) {
              {&p.position[i], &p.velocity[i], &p.angular_velocity[i], &p.force[i], &p.torque[i]}) {
             values.insert(values.end(), {v->x, v->y, v->z});
         }
-        values.insert(values.end(),
-                      {p.radius[i], p.temperature[i], p.heat_source[i], p.mass[i], p.inv_mass[i],
-                       p.inv_inertia[i], p.heat_capacity[i], p.heat_flow[i]});
-        s.reference[p.id[i]] = list.referencePositions()[i];
+        values.insert(values.end(), {p.radius[i], p.temperature[i], p.heat_source[i], p.mass[i],
+                                     p.inv_inertia[i], p.heat_capacity[i], p.heat_flow[i]});
     }
     for (std::uint32_t i = 0; i + 1 < list.row_start.size(); ++i) {
         for (std::uint32_t e = list.row_start[i]; e < list.row_start[i + 1]; ++e) {
@@ -144,7 +141,6 @@ TEST(SpatialSort, IsAPureRelabellingHistoriesIncluded) {
         for (std::size_t k = 0; k < values.size(); ++k) {
             EXPECT_TRUE(sameBits(now[k], values[k])) << "id " << id << " value " << k;
         }
-        EXPECT_TRUE(sameBits(after.reference.at(id), before.reference.at(id)));
     }
     ASSERT_EQ(after.pair.size(), before.pair.size());
     for (const auto& [key, h] : before.pair) {
