@@ -187,19 +187,12 @@ void DemSolver::forcePass(bool kick, bool heat) {
     const std::size_t n = p.size();
     const double dt = m_settings.dt;
     m_cross_force.resize(blocks.slots());
-    m_cross_axis.resize(blocks.slots());
-    m_wall_entry_force.resize(m_walls.size());
-    for (std::size_t w = 0; w < m_walls.size(); ++w) {
-        m_wall_entry_force[w].resize(list.walls[w].particle.size());
-    }
+    m_cross_source.resize(blocks.slots());
+    m_block_wall_force.resize(blocks.count() * m_walls.size());
     if (heat) {
-        m_cross_heat.resize(blocks.slots());
         m_cross_conductance.resize(blocks.slots());
         m_conductance_sum.resize(n);
-        m_wall_entry_heat.resize(m_walls.size());
-        for (std::size_t w = 0; w < m_walls.size(); ++w) {
-            m_wall_entry_heat[w].resize(list.walls[w].particle.size());
-        }
+        m_block_wall_heat.resize(blocks.count() * m_walls.size());
     }
     const double heat_dt = heat ? static_cast<double>(m_conduction->everyNSteps()) * dt : 0.0;
     m_thread_heat_ratio.assign(static_cast<std::size_t>(m_parallel ? omp_get_max_threads() : 1),
@@ -238,11 +231,11 @@ void DemSolver::forcePass(bool kick, bool heat) {
         }
     }
 
-    // The walls' totals, serial in entry order (a wall layer: ~1000 entries).
+    // The walls' totals, in block order.
     for (std::size_t w = 0; w < m_walls.size(); ++w) {
         Vec3 wall_force;
-        for (const Vec3& f : m_wall_entry_force[w]) {
-            wall_force -= f;
+        for (std::size_t b = 0; b < blocks.count(); ++b) {
+            wall_force -= m_block_wall_force[b * m_walls.size() + w];
         }
         m_walls.walls[w].force = wall_force;
     }
@@ -282,8 +275,7 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
     double* __restrict heat_sum = p.heat_flow.data();
     double* __restrict conductance_sum = m_conductance_sum.data();
     Vec3* __restrict cross_force = m_cross_force.data();
-    Vec3* __restrict cross_axis = m_cross_axis.data();
-    double* __restrict cross_heat = m_cross_heat.data();
+    std::uint32_t* __restrict cross_source = m_cross_source.data();
     double* __restrict cross_conductance = m_cross_conductance.data();
     for (std::size_t i = first; i < end; ++i) {
         force_sum[i] = Vec3{};
@@ -343,9 +335,8 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
                 }
             } else {
                 cross_force[slot] = chunk_force[c];
-                cross_axis[slot] = chunk_axis[c];
+                cross_source[slot] = i;
                 if constexpr (kHeat) {
-                    cross_heat[slot] = flow;
                     cross_conductance[slot] = chunk_conductance[c];
                 }
                 ++slot;
@@ -370,20 +361,25 @@ void DemSolver::finishRange(std::size_t first_block, std::size_t end_block, bool
     double* __restrict conductance_out = m_conductance_sum.data();
 
     // The cross entries aimed at these blocks, in slot order (j is the entry's second particle).
+    // n x F_t = n x F (n x n = 0), n from the positions: the torque axis costs a square root
+    // here instead of 24 bytes per slot.
     const std::uint32_t* __restrict incoming = blocks.incomingSlots().data();
     const std::uint32_t* __restrict target = blocks.slotTarget().data();
+    const Vec3* __restrict position = p.position.data();
     const Vec3* __restrict cross_force = m_cross_force.data();
-    const Vec3* __restrict cross_axis = m_cross_axis.data();
-    const double* __restrict cross_heat = m_cross_heat.data();
+    const std::uint32_t* __restrict cross_source = m_cross_source.data();
     const double* __restrict cross_conductance = m_cross_conductance.data();
     for (std::uint32_t k = blocks.incomingBegin(first_block); k < blocks.incomingBegin(end_block);
          ++k) {
         const std::uint32_t s = incoming[k];
+        const std::uint32_t i = cross_source[s];
         const std::uint32_t j = target[s];
+        const Vec3 d = position[i] - position[j];
+        const Vec3 normal = d * (1.0 / std::sqrt(norm2(d)));
         force_out[j] -= cross_force[s];
-        torque_out[j] += cross_axis[s];
+        torque_out[j] += cross(normal, cross_force[s]);
         if constexpr (kHeat) {
-            heat_out[j] -= cross_heat[s];
+            heat_out[j] += cross_conductance[s] * (temperature[i] - temperature[j]);
             conductance_out[j] += cross_conductance[s];
         }
     }
@@ -397,53 +393,57 @@ void DemSolver::finishRange(std::size_t first_block, std::size_t end_block, bool
         }
     }
 
-    // Then the walls, in wall order. Each wall's entries are ascending by particle, so this
-    // thread's particles are one run of them.
-    for (std::size_t w = 0; w < m_walls.size(); ++w) {
-        const Wall& wall = m_walls.walls[w];
-        NeighborList::WallEntries& entries = list.walls[w];
-        const auto first = std::lower_bound(entries.particle.begin(), entries.particle.end(),
-                                            static_cast<std::uint32_t>(begin));
-        const auto last =
-            std::lower_bound(first, entries.particle.end(), static_cast<std::uint32_t>(end));
-        Vec3* __restrict wall_force = m_wall_entry_force[w].data();
-        double* __restrict wall_heat = kHeat ? m_wall_entry_heat[w].data() : nullptr;
-        const WallThermalCondition condition =
-            kHeat ? m_conduction->walls()[w] : WallThermalCondition::adiabatic();
-        for (auto it = first; it != last; ++it) {
-            const auto k = static_cast<std::size_t>(it - entries.particle.begin());
-            const std::uint32_t i = *it;
-            const double ri = radius[i];
-            const WallContactGeometry g = wall.contact(p.position[i], ri);
-            if (g.overlap <= 0.0) {
-                entries.history[k] = TangentialHistory{};
-                wall_force[k] = Vec3{};
+    // Then the walls, in wall order, block by block. Each wall's entries are ascending by
+    // particle, so a block's particles are one run of them.
+    const std::size_t wall_count = m_walls.size();
+    for (std::size_t b = first_block; b < end_block; ++b) {
+        const auto block_begin = static_cast<std::uint32_t>(blocks.firstParticle(b));
+        const auto block_end = static_cast<std::uint32_t>(blocks.endParticle(b));
+        for (std::size_t w = 0; w < wall_count; ++w) {
+            const Wall& wall = m_walls.walls[w];
+            NeighborList::WallEntries& entries = list.walls[w];
+            const auto first =
+                std::lower_bound(entries.particle.begin(), entries.particle.end(), block_begin);
+            const auto last = std::lower_bound(first, entries.particle.end(), block_end);
+            const WallThermalCondition condition =
+                kHeat ? m_conduction->walls()[w] : WallThermalCondition::adiabatic();
+            Vec3 block_force;
+            double block_heat = 0.0;
+            for (auto it = first; it != last; ++it) {
+                const auto k = static_cast<std::size_t>(it - entries.particle.begin());
+                const std::uint32_t i = *it;
+                const double ri = radius[i];
+                const WallContactGeometry g = wall.contact(p.position[i], ri);
+                if (g.overlap <= 0.0) {
+                    entries.history[k] = TangentialHistory{};
+                    continue;
+                }
+                const ContactKinematics kin{g.normal, g.overlap,
+                                            contactVelocity(p.velocity[i], g.contact_velocity,
+                                                            p.angular_velocity[i], Vec3{}, ri, 0.0,
+                                                            g.normal),
+                                            ri, p.mass[i]};
+                const ContactForce c = hertzMindlin(m_table.constants(p.material[i], wall.material),
+                                                    kin, std::sqrt(ri), dt, entries.history[k]);
+                force_out[i] += c.force;
+                torque_out[i] -= cross(g.normal, c.tangential) * ri;
+                block_force += c.force;
                 if constexpr (kHeat) {
-                    wall_heat[k] = 0.0;
+                    if (condition.isothermal) {
+                        // A wall is a body of infinite radius: R* = R_i.
+                        const double k_wall =
+                            m_conduction->wallCoefficient(p.material[i]) *
+                            std::sqrt(m_conduction->radiusFactor() * ri * g.overlap);
+                        const double flow = k_wall * (condition.temperature - temperature[i]);
+                        conductance_out[i] += k_wall;
+                        heat_out[i] += flow;
+                        block_heat += flow;
+                    }
                 }
-                continue;
             }
-            const ContactKinematics kin{g.normal, g.overlap,
-                                        contactVelocity(p.velocity[i], g.contact_velocity,
-                                                        p.angular_velocity[i], Vec3{}, ri, 0.0,
-                                                        g.normal),
-                                        ri, p.mass[i]};
-            const ContactForce c = hertzMindlin(m_table.constants(p.material[i], wall.material),
-                                                kin, std::sqrt(ri), dt, entries.history[k]);
-            force_out[i] += c.force;
-            torque_out[i] -= cross(g.normal, c.tangential) * ri;
-            wall_force[k] = c.force;
+            m_block_wall_force[b * wall_count + w] = block_force;
             if constexpr (kHeat) {
-                double flow = 0.0;
-                if (condition.isothermal) {
-                    // A wall is a body of infinite radius: R* = R_i.
-                    const double k_wall = m_conduction->wallCoefficient(p.material[i]) *
-                                          std::sqrt(m_conduction->radiusFactor() * ri * g.overlap);
-                    flow = k_wall * (condition.temperature - temperature[i]);
-                    conductance_out[i] += k_wall;
-                }
-                heat_out[i] += flow;
-                wall_heat[k] = flow;
+                m_block_wall_heat[b * wall_count + w] = block_heat;
             }
         }
     }
@@ -473,9 +473,10 @@ void DemSolver::finishHeatStep(double heat_dt, double heat_ratio) {
             heat_dt, m_conduction->everyNSteps(), heat_dt / heat_ratio));
     }
     m_wall_heat_flow.assign(m_walls.size(), 0.0);
+    const std::size_t blocks = m_neighbors.blocks().count();
     for (std::size_t w = 0; w < m_walls.size(); ++w) {
-        for (const double flow : m_wall_entry_heat[w]) {
-            m_wall_heat_flow[w] += flow;
+        for (std::size_t b = 0; b < blocks; ++b) {
+            m_wall_heat_flow[w] += m_block_wall_heat[b * m_walls.size() + w];
         }
     }
     double sources = 0.0;
@@ -569,15 +570,8 @@ namespace tdem {
 
 std::size_t DemSolver::memoryBytes() const noexcept {
     const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-    std::size_t walls = 0;
-    for (std::size_t w = 0; w < m_wall_entry_force.size(); ++w) {
-        walls += bytes(m_wall_entry_force[w]);
-    }
-    for (std::size_t w = 0; w < m_wall_entry_heat.size(); ++w) {
-        walls += bytes(m_wall_entry_heat[w]);
-    }
-    return bytes(m_cross_force) + bytes(m_cross_axis) + bytes(m_cross_heat) +
-           bytes(m_cross_conductance) + bytes(m_conductance_sum) + walls +
+    return bytes(m_cross_force) + bytes(m_cross_source) + bytes(m_cross_conductance) +
+           bytes(m_block_wall_force) + bytes(m_block_wall_heat) + bytes(m_conductance_sum) +
            m_neighbors.memoryBytes();
 }
 

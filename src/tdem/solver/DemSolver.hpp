@@ -174,17 +174,18 @@ private:
     std::function<void()> m_after_step;
     bool m_parallel = false;
     bool m_one_material = false; ///< every particle of material 0: the vectorised pair loop
-    // Per cross slot (PairBlocks), recomputed every step: the force on i and n x F_t of the
-    // slot's entry. Both bodies' torques are -R n x F_t (lever -R_i n on i, +R_j n on j with the
-    // force reversed).
+    // Per cross slot (PairBlocks), recomputed every step: the force on i of the slot's entry,
+    // and i. Both bodies' torques are -R n x F_t = -R n x F (lever -R_i n on i, +R_j n on j with
+    // the force reversed), so j's is recomputed from the positions rather than stored.
     std::vector<Vec3> m_cross_force;
-    std::vector<Vec3> m_cross_axis;
-    std::vector<std::vector<Vec3>> m_wall_entry_force; ///< per wall entry, for the wall's total
+    std::vector<std::uint32_t> m_cross_source;
+    // Per block and wall (block-major), the force of the block's wall contacts on its particles:
+    // the wall's total is their sum in block order, fixed whatever the thread count.
+    std::vector<Vec3> m_block_wall_force;
     std::optional<ContactConduction> m_conduction;
-    std::vector<double> m_cross_heat;                   ///< per cross slot, heat into i [W]
-    std::vector<double> m_cross_conductance;            ///< per cross slot [W/K]
-    std::vector<double> m_conductance_sum;              ///< per particle, sum_j k_ij [W/K]
-    std::vector<std::vector<double>> m_wall_entry_heat; ///< per wall entry, into the bed [W]
+    std::vector<double> m_cross_conductance; ///< per cross slot [W/K]
+    std::vector<double> m_conductance_sum;   ///< per particle, sum_j k_ij [W/K]
+    std::vector<double> m_block_wall_heat;   ///< per block and wall, heat into the bed [W]
     std::vector<double> m_wall_heat_flow;
     std::vector<double> m_thread_heat_ratio;
 
