@@ -20,6 +20,10 @@ std::size_t Particles::add(const Vec3& position_m, double radius_m, std::uint16_
 }
 
 void Particles::setDerived(std::span<const Material> materials) {
+    m_density.clear();
+    for (const Material& m : materials) {
+        m_density.push_back(m.density);
+    }
     for (std::size_t i = 0; i < size(); ++i) {
         if (material[i] >= materials.size()) {
             throw Error("particle " + std::to_string(id[i]) + " uses material " +
@@ -27,9 +31,9 @@ void Particles::setDerived(std::span<const Material> materials) {
                         std::to_string(materials.size()) + " are defined");
         }
         const Material& m = materials[material[i]];
-        mass[i] = m.density * sphereVolume(radius[i]);
-        inv_inertia[i] = 1.0 / (0.4 * mass[i] * radius[i] * radius[i]);
-        heat_capacity[i] = mass[i] * m.heat_capacity;
+        const double mass = m.density * sphereVolume(radius[i]);
+        inv_inertia[i] = 1.0 / (0.4 * mass * radius[i] * radius[i]);
+        heat_capacity[i] = mass * m.heat_capacity;
     }
 }
 
@@ -47,7 +51,7 @@ double Particles::kineticEnergy() const noexcept {
     double energy = 0.0;
     for (std::size_t i = 0; i < m_local_count; ++i) {
         const double inertia = 1.0 / inv_inertia[i];
-        energy += 0.5 * mass[i] * norm2(velocity[i]) + 0.5 * inertia * norm2(angular_velocity[i]);
+        energy += 0.5 * massOf(i) * norm2(velocity[i]) + 0.5 * inertia * norm2(angular_velocity[i]);
     }
     return energy;
 }

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -27,8 +28,7 @@ public:
     std::vector<double> radius;          ///< [m]
     std::vector<double> temperature;     ///< [K]
     std::vector<double> heat_source;     ///< volumetric-free source per particle [W]
-    // Derived from radius and material by setDerived().
-    std::vector<double> mass;          ///< [kg]
+    // Derived from radius and material by setDerived() (the mass is massOf()).
     std::vector<double> inv_inertia;   ///< 1 / (2/5 m R^2) [1/(kg m^2)]; 1/m = 2/5 R^2 times it
     std::vector<double> heat_capacity; ///< C = m c_p [J/K]
     // Per-step accumulators.
@@ -52,8 +52,17 @@ public:
     std::size_t add(const Vec3& position_m, double radius_m, std::uint16_t material_index = 0,
                     double temperature_K = 0.0);
 
-    /// Recomputes mass, inertia and heat capacity from radius and material.
+    /// Recomputes inertia and heat capacity from radius and material, and keeps the materials'
+    /// densities for massOf().
     void setDerived(std::span<const Material> materials);
+    /// rho 4/3 pi R^3 [kg], from the densities setDerived() was given: computed, not stored (8
+    /// bytes per particle less; the contact pass computes it the same way).
+    double massOf(std::size_t i) const noexcept {
+        return material[i] < m_density.size() ? m_density[material[i]] * sphereVolume(radius[i])
+                                              : std::numeric_limits<double>::quiet_NaN();
+    }
+    /// The densities per material that setDerived() was given [kg/m^3].
+    const std::vector<double>& densities() const noexcept { return m_density; }
 
     /// Reorders all arrays so that new index k holds old particle order[k] (local only).
     void permute(std::span<const std::uint32_t> order);
@@ -73,7 +82,6 @@ private:
         f(self.radius);
         f(self.temperature);
         f(self.heat_source);
-        f(self.mass);
         f(self.inv_inertia);
         f(self.heat_capacity);
         f(self.force);
@@ -82,6 +90,7 @@ private:
     }
 
     std::size_t m_local_count = 0;
+    std::vector<double> m_density; ///< per material [kg/m^3], from setDerived()
 };
 
 } // namespace tdem

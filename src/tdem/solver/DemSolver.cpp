@@ -293,10 +293,17 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
     Vec3 chunk_force[kChunk];
     Vec3 chunk_axis[kChunk];
     double chunk_conductance[kChunk];
-    const PairForceArrays arrays{p.position.data(), p.velocity.data(),   p.angular_velocity.data(),
-                                 p.radius.data(),   p.mass.data(),       p.material.data(),
-                                 neighbor,          list.history.data(), chunk_owner,
-                                 chunk_force,       chunk_axis};
+    const PairForceArrays arrays{p.position.data(),
+                                 p.velocity.data(),
+                                 p.angular_velocity.data(),
+                                 p.radius.data(),
+                                 p.densities().data(),
+                                 p.material.data(),
+                                 neighbor,
+                                 list.history.data(),
+                                 chunk_owner,
+                                 chunk_force,
+                                 chunk_axis};
     PairConductionArrays conduction;
     if constexpr (kHeat) {
         conduction = {m_conduction->radiusFactor(), m_conduction->pairCoefficients(),
@@ -422,7 +429,7 @@ void DemSolver::finishRange(std::size_t first_block, std::size_t end_block, bool
                                             contactVelocity(p.velocity[i], g.contact_velocity,
                                                             p.angular_velocity[i], Vec3{}, ri, 0.0,
                                                             g.normal),
-                                            ri, p.mass[i]};
+                                            ri, p.massOf(i)};
                 const ContactForce c = hertzMindlin(m_table.constants(p.material[i], wall.material),
                                                     kin, std::sqrt(ri), dt, entries.history[k]);
                 force_out[i] += c.force;
@@ -544,7 +551,7 @@ double DemSolver::elasticEnergy() const {
 double DemSolver::gravitationalEnergy() const noexcept {
     double energy = 0.0;
     for (std::size_t i = 0; i < m_particles.localCount(); ++i) {
-        energy -= m_particles.mass[i] * dot(m_settings.gravity, m_particles.position[i]);
+        energy -= m_particles.massOf(i) * dot(m_settings.gravity, m_particles.position[i]);
     }
     return energy;
 }

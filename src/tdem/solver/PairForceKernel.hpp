@@ -4,6 +4,7 @@
 
 #include "tdem/contact/ContactParameters.hpp"
 #include "tdem/contact/HertzMindlin.hpp"
+#include "tdem/core/Material.hpp"
 #include "tdem/core/Vec3.hpp"
 
 #include <cmath>
@@ -20,7 +21,7 @@ struct PairForceArrays {
     const Vec3* __restrict velocity;
     const Vec3* __restrict spin;
     const double* __restrict radius;
-    const double* __restrict mass;
+    const double* __restrict density; ///< per material [kg/m^3]: m = rho 4/3 pi R^3
     const std::uint16_t* __restrict type;
     const std::uint32_t* __restrict neighbor; ///< entry -> j
     TangentialHistory* __restrict history;
@@ -51,7 +52,8 @@ void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
     const Vec3* __restrict v = a.velocity;
     const Vec3* __restrict spin = a.spin;
     const double* __restrict radius = a.radius;
-    const double* __restrict mass = a.mass;
+    const double* __restrict density = a.density;
+    const double single_density = density[0];
     const std::uint16_t* __restrict type = a.type;
     const std::uint32_t* __restrict owner = a.owner;
     const std::uint32_t* __restrict neighbor = a.neighbor + begin;
@@ -77,8 +79,9 @@ void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
         const bool touching = distance2 < reach * reach;
         const double distance = std::sqrt(distance2);
         // One division for 1/distance, R* = ri rj / reach and m* = mi mj / (mi + mj).
-        const double mi = mass[i];
-        const double mj = mass[j];
+        // The masses from the radii (as Particles::massOf: no mass array to gather from).
+        const double mi = (kOneMaterial ? single_density : density[type[i]]) * sphereVolume(ri);
+        const double mj = (kOneMaterial ? single_density : density[type[j]]) * sphereVolume(rj);
         const double mass_sum = mi + mj;
         const double q = 1.0 / (distance * reach * mass_sum);
         const Vec3 normal = d * (reach * mass_sum * q);

@@ -108,7 +108,7 @@ Repeat runOnce(const DenseBed& bed, double dt, const BenchmarkOptions& options) 
     r.contacts_per_particle = meanCoordination(p.size(), pairs);
     r.bytes = particleBytes(p) + solver.memoryBytes();
     for (std::size_t i = 0; i < p.size(); ++i) {
-        r.kinetic_energy += 0.5 * p.mass[i] * norm2(p.velocity[i]);
+        r.kinetic_energy += 0.5 * p.massOf(i) * norm2(p.velocity[i]);
     }
     return r;
 }

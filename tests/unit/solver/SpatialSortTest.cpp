@@ -82,7 +82,7 @@ StateById stateById(const DemSolver& solver) {
              {&p.position[i], &p.velocity[i], &p.angular_velocity[i], &p.force[i], &p.torque[i]}) {
             values.insert(values.end(), {v->x, v->y, v->z});
         }
-        values.insert(values.end(), {p.radius[i], p.temperature[i], p.heat_source[i], p.mass[i],
+        values.insert(values.end(), {p.radius[i], p.temperature[i], p.heat_source[i],
                                      p.inv_inertia[i], p.heat_capacity[i], p.heat_flow[i]});
     }
     for (std::uint32_t i = 0; i + 1 < list.row_start.size(); ++i) {

@@ -99,7 +99,7 @@ TEST(DenseBed, CacheReadsBackTheSameBedAndRemakesForAnotherSpec) {
     for (std::size_t i = 0; i < made.particles.size(); ++i) {
         EXPECT_EQ(read.particles.position[i].x, made.particles.position[i].x);
         EXPECT_EQ(read.particles.position[i].z, made.particles.position[i].z);
-        EXPECT_EQ(read.particles.mass[i], made.particles.mass[i]);
+        EXPECT_EQ(read.particles.massOf(i), made.particles.massOf(i));
     }
     EXPECT_EQ(read.stats.steps, made.stats.steps);
     EXPECT_EQ(read.stats.contacts_per_particle, made.stats.contacts_per_particle);
@@ -163,7 +163,7 @@ TEST(Benchmark, ReportsWhatAnIndependentRunOfTheSameStepsGives) {
     double kinetic = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         const Vec3& v = p.velocity[i];
-        kinetic += 0.5 * p.mass[i] * (v.x * v.x + v.y * v.y + v.z * v.z);
+        kinetic += 0.5 * p.massOf(i) * (v.x * v.x + v.y * v.y + v.z * v.z);
     }
     for (const BenchmarkResult& r : results) {
         EXPECT_DOUBLE_EQ(r.kinetic_energy, kinetic);

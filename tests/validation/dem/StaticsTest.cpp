@@ -37,7 +37,7 @@ TEST(Statics, ColumnOfSpheresSettlesToHertzOverlapsLevelByLevel) {
     solver.run(40000); // 19 ms, ~1000 periods of the stiffest mode
 
     const double e_star = m.youngs_modulus / (2.0 * (1.0 - m.poisson_ratio * m.poisson_ratio));
-    const double weight = particles.mass[0] * kGravity;
+    const double weight = particles.massOf(0) * kGravity;
     // The column's slowest mode still rings at ~1e-7 of the overlaps after 19 ms (the single
     // sphere below settles to 1e-10): 1e-6 checks the static balance, not the settling.
     const double floor_overlap = kRadius - particles.position[0].z;
@@ -62,7 +62,7 @@ TEST(Statics, SphereRestingOnPlane) {
                      DemSettings{{0, 0, -kGravity}, 0.2 * rayleighTime(m, kRadius), 0.0});
     solver.run(20000);
     const double e_star = m.youngs_modulus / (2.0 * (1.0 - m.poisson_ratio * m.poisson_ratio));
-    const double expected = hertzOverlap(particles.mass[0] * kGravity, e_star, kRadius);
+    const double expected = hertzOverlap(particles.massOf(0) * kGravity, e_star, kRadius);
     EXPECT_NEAR((kRadius - particles.position[0].z) / expected, 1.0, 1e-9);
     EXPECT_NEAR(norm(particles.velocity[0]), 0.0, 1e-12);
 }
