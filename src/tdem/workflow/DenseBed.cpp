@@ -40,13 +40,19 @@ void stopAll(Particles& p) {
 /// (elastic energy turns into motion) and the motion is taken out at each peak: a stiffened bed
 /// relaxes in a few elastic wave transits instead of bouncing. (Stopping each particle that moves
 /// against its own force instead freezes the collective expansion: the overlaps stay.)
+/// `slippery_walls`: the walls without friction (the spheres keep theirs).
 std::uint64_t relax(Particles& p, Walls& walls, const Material& m, double threshold,
                     std::uint64_t min_steps, std::uint64_t max_steps, bool quenched,
-                    const DenseBedLog& log) {
+                    const DenseBedLog& log, bool slippery_walls = false) {
     const auto start = std::chrono::steady_clock::now();
     DemSettings settings;
     settings.dt = 0.2 * rayleighTime(m, p.radius.front());
-    DemSolver solver(p, walls, {m}, settings);
+    Material wall_material = m;
+    wall_material.friction = slippery_walls ? 0.0 : m.friction;
+    for (Wall& wall : walls.walls) {
+        wall.material = 1;
+    }
+    DemSolver solver(p, walls, {m, wall_material}, settings);
     double last_energy = 0.0;
     while (solver.stepCount() < max_steps) {
         for (int s = 0; s < 10; ++s) {
@@ -71,6 +77,9 @@ std::uint64_t relax(Particles& p, Walls& walls, const Material& m, double thresh
             "elastic {:.2e} J; {:.1f} s",
             m.youngs_modulus, solver.stepCount(), settings.dt, kineticEnergyPerParticle(p),
             solver.elasticEnergy() / static_cast<double>(p.size()), secondsSince(start)));
+    }
+    for (Wall& wall : walls.walls) {
+        wall.material = 0;
     }
     return solver.stepCount();
 }
@@ -121,8 +130,15 @@ DenseBed makeDenseBed(const DenseBedSpec& spec, const DenseBedLog& log) {
     // to its new equilibrium. That takes about one period of the column's slowest (compression)
     // mode, ~900 steps at 5e6 Pa for the paper's 70 R column, growing as E^(1/6) in steps (period
     // ~ E^(-1/3), dt ~ E^(-1/2)) and with the column's height (a wave crosses it): each stage gets
-    // two periods. Without the height factor a 100 000-sphere column (1.8 m, 900 R) kept ten times
-    // its equilibrium elastic energy at every stage and sprang apart when frozen.
+    // two periods.
+    //
+    // In a column taller than the paper's, the side wall's friction carries the weight (Janssen):
+    // the soft bed's large overlaps are then locked in by friction, stiffening scales every force
+    // alike and the bed stays in equilibrium with its overlaps, storing 10x the energy per stage
+    // (a 900 R column: 3e-5 J to 0.26 J per sphere) and springing apart at the end. So tall
+    // columns stiffen against frictionless walls, where the bed can expand (20 000 spheres, 200 R:
+    // elastic energy per sphere 2.3e-6, 1.2e-6, 2.6e-7, 4.8e-8 J over the stages, as Hertz
+    // predicts), and land with the real wall friction.
     double top = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         top = std::max(top, p.position[i].z + p.radius[i]);
@@ -132,9 +148,11 @@ DenseBed makeDenseBed(const DenseBedSpec& spec, const DenseBedLog& log) {
          e *= 10.0) {
         Material stage = soft;
         stage.youngs_modulus = e;
-        const auto stage_steps = static_cast<std::uint64_t>(
-            column_factor * 1800.0 * std::pow(e / soft.youngs_modulus, 1.0 / 6.0));
-        steps += relax(p, bed.walls, stage, 0.0, stage_steps, stage_steps, true, log);
+        const double period_steps =
+            column_factor * 900.0 * std::pow(e / soft.youngs_modulus, 1.0 / 6.0);
+        const auto stage_steps = static_cast<std::uint64_t>(2.0 * period_steps);
+        steps += relax(p, bed.walls, stage, 0.0, stage_steps, stage_steps, true, log,
+                       column_factor > 1.0);
     }
     // Stopping all particles also stops the few that are still falling into contact (gaps of a
     // few overlaps); let them land with the real damping before the bed is frozen.
