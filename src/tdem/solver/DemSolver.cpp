@@ -288,7 +288,7 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
 
     // The pair loop runs on chunks of entries into arrays that stay in L1, then the chunk is
     // added in entry order: the vectorised loop, without a force array the size of the list.
-    constexpr std::size_t kChunk = 64;
+    constexpr std::size_t kChunk = 256;
     std::uint32_t chunk_owner[kChunk];
     Vec3 chunk_force[kChunk];
     Vec3 chunk_axis[kChunk];
@@ -311,43 +311,62 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
     }
     const double dt = m_settings.dt;
     std::uint32_t slot = blocks.firstSlot(b);
-    std::uint32_t row = static_cast<std::uint32_t>(first);
     const std::uint32_t entries_end = row_start[end];
+    // Where an entry's j-side sums go when j is in a later block (they go to the slot instead).
+    Vec3 sink_force;
+    Vec3 sink_axis;
+    double sink_heat = 0.0;
+    double sink_conductance = 0.0;
+    std::uint32_t chunk_row_ends[kChunk + 1];
+    // The row of the chunk's first entry (rows may be empty, and a row may span two chunks).
+    std::uint32_t first_row = static_cast<std::uint32_t>(first);
     for (std::uint32_t e0 = row_start[first]; e0 < entries_end; e0 += kChunk) {
-        const std::size_t count = std::min<std::size_t>(kChunk, entries_end - e0);
-        for (std::size_t c = 0; c < count; ++c) {
-            while (row_start[row + 1] <= e0 + c) {
-                ++row;
-            }
+        const auto count =
+            static_cast<std::uint32_t>(std::min<std::size_t>(kChunk, entries_end - e0));
+        const std::uint32_t e1 = e0 + count;
+        while (row_start[first_row + 1] <= e0) {
+            ++first_row;
+        }
+        // The owners without a branch per entry: count the rows ending at or before each entry
+        // of the chunk (one loop over its rows), then a running sum.
+        std::fill(chunk_row_ends, chunk_row_ends + count, 0u);
+        std::uint32_t last_row = first_row;
+        while (row_start[last_row + 1] < e1) {
+            ++chunk_row_ends[row_start[last_row + 1] - e0];
+            ++last_row;
+        }
+        for (std::uint32_t c = 0, row = first_row; c < count; ++c) {
+            row += chunk_row_ends[c];
             chunk_owner[c] = row;
         }
         pairForces(arrays, conduction, m_table, dt, e0, count, m_one_material);
-        for (std::size_t c = 0; c < count; ++c) {
+        // The sums in entry order. An entry whose j is in a later block goes to the next slot
+        // (every entry is written there, only cross entries advance it; the block's spare slot
+        // takes the last write) and its j-side sums to the sink: selects, not branches.
+        for (std::uint32_t c = 0; c < count; ++c) {
             const std::uint32_t i = chunk_owner[c];
             const std::uint32_t j = neighbor[e0 + c];
-            force_sum[i] += chunk_force[c];
-            axis_sum[i] += chunk_axis[c];
-            double flow = 0.0; // into i
+            const bool inside = j < end;
+            const Vec3 f = chunk_force[c];
+            const Vec3 axis = chunk_axis[c];
+            force_sum[i] += f;
+            axis_sum[i] += axis;
+            Vec3& force_j = inside ? force_sum[j] : sink_force;
+            Vec3& axis_j = inside ? axis_sum[j] : sink_axis;
+            force_j -= f;
+            axis_j += axis;
+            cross_force[slot] = f;
+            cross_source[slot] = i;
             if constexpr (kHeat) {
-                flow = chunk_conductance[c] * (temperature[j] - temperature[i]);
+                const double k = chunk_conductance[c];
+                const double flow = k * (temperature[j] - temperature[i]); // into i
                 heat_sum[i] += flow;
-                conductance_sum[i] += chunk_conductance[c];
+                conductance_sum[i] += k;
+                (inside ? heat_sum[j] : sink_heat) -= flow;
+                (inside ? conductance_sum[j] : sink_conductance) += k;
+                cross_conductance[slot] = k;
             }
-            if (j < end) {
-                force_sum[j] -= chunk_force[c];
-                axis_sum[j] += chunk_axis[c];
-                if constexpr (kHeat) {
-                    heat_sum[j] -= flow;
-                    conductance_sum[j] += chunk_conductance[c];
-                }
-            } else {
-                cross_force[slot] = chunk_force[c];
-                cross_source[slot] = i;
-                if constexpr (kHeat) {
-                    cross_conductance[slot] = chunk_conductance[c];
-                }
-                ++slot;
-            }
+            slot += inside ? 0u : 1u;
         }
     }
 }
