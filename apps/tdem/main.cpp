@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
                       "bed cache, {N} = particle count (default tdem-bench-bed-{N}.csv)");
     bench->add_flag("--heat", bench_options.heat, "couple an explicit heat step every step");
     bench->add_option("--skin", bench_options.skin,
-                      "Verlet skin [m] (default: 0.025 diameters of the smallest sphere)")
+                      "Verlet skin [m] (default: 0.01 diameters of the smallest sphere)")
         ->check(CLI::NonNegativeNumber);
 
     try {

@@ -112,7 +112,7 @@ std::string toToml(const CaseConfig& c) {
     }
     w.integer("threads", c.simulation.threads);
     w.number("neighbor_skin", c.simulation.neighbor_skin,
-             "0.025 particle diameters, grown up to a radius while spheres move fast");
+             "0.01 particle diameters, grown up to a radius while spheres move fast");
     if (c.settle) {
         w.section("settle");
         w.number("max_time", c.settle->max_time);

@@ -44,7 +44,7 @@ DemSolver::DemSolver(Particles& particles, Walls& walls, std::vector<Material> m
         m_settings.max_skin = m_settings.skin <= 0.0 ? smallest_radius : m_settings.skin;
     }
     if (m_settings.skin <= 0.0) {
-        m_settings.skin = std::min(0.05 * smallest_radius, m_settings.max_skin);
+        m_settings.skin = std::min(0.02 * smallest_radius, m_settings.max_skin);
     }
     if (!(m_settings.max_skin >= m_settings.skin) || !std::isfinite(m_settings.max_skin)) {
         throw Error(fmt::format("DEM: the largest skin ({} m) must be finite and at least the "
@@ -340,33 +340,47 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
             chunk_owner[c] = row;
         }
         pairForces(arrays, conduction, m_table, dt, e0, count, m_one_material);
-        // The sums in entry order. An entry whose j is in a later block goes to the next slot
-        // (every entry is written there, only cross entries advance it; the block's spare slot
-        // takes the last write) and its j-side sums to the sink: selects, not branches.
-        for (std::uint32_t c = 0; c < count; ++c) {
-            const std::uint32_t i = chunk_owner[c];
-            const std::uint32_t j = neighbor[e0 + c];
-            const bool inside = j < end;
-            const Vec3 f = chunk_force[c];
-            const Vec3 axis = chunk_axis[c];
-            force_sum[i] += f;
-            axis_sum[i] += axis;
-            Vec3& force_j = inside ? force_sum[j] : sink_force;
-            Vec3& axis_j = inside ? axis_sum[j] : sink_axis;
-            force_j -= f;
-            axis_j += axis;
-            cross_force[slot] = f;
-            cross_source[slot] = i;
-            if constexpr (kHeat) {
-                const double k = chunk_conductance[c];
-                const double flow = k * (temperature[j] - temperature[i]); // into i
-                heat_sum[i] += flow;
-                conductance_sum[i] += k;
-                (inside ? heat_sum[j] : sink_heat) -= flow;
-                (inside ? conductance_sum[j] : sink_conductance) += k;
-                cross_conductance[slot] = k;
+        // The sums in entry order, row by row: i's in registers, j's straight into the block's
+        // particles. An entry whose j is in a later block goes to the next slot instead (every
+        // entry is written there, only cross entries advance it; the block's spare slot takes
+        // the last write) and its j-side sums to the sink: selects, not branches.
+        for (std::uint32_t r = first_row, c = 0; c < count; ++r) {
+            const std::uint32_t row_end = std::min(row_start[r + 1] - e0, count);
+            Vec3 force_i;
+            Vec3 axis_i;
+            double heat_i = 0.0;
+            double conductance_i = 0.0;
+            const double temperature_i = kHeat ? temperature[r] : 0.0;
+            for (; c < row_end; ++c) {
+                const std::uint32_t j = neighbor[e0 + c];
+                const bool inside = j < end;
+                const Vec3 f = chunk_force[c];
+                const Vec3 axis = chunk_axis[c];
+                force_i += f;
+                axis_i += axis;
+                Vec3& force_j = inside ? force_sum[j] : sink_force;
+                Vec3& axis_j = inside ? axis_sum[j] : sink_axis;
+                force_j -= f;
+                axis_j += axis;
+                cross_force[slot] = f;
+                cross_source[slot] = r;
+                if constexpr (kHeat) {
+                    const double k = chunk_conductance[c];
+                    const double flow = k * (temperature[j] - temperature_i); // into i
+                    heat_i += flow;
+                    conductance_i += k;
+                    (inside ? heat_sum[j] : sink_heat) -= flow;
+                    (inside ? conductance_sum[j] : sink_conductance) += k;
+                    cross_conductance[slot] = k;
+                }
+                slot += inside ? 0u : 1u;
             }
-            slot += inside ? 0u : 1u;
+            force_sum[r] += force_i;
+            axis_sum[r] += axis_i;
+            if constexpr (kHeat) {
+                heat_sum[r] += heat_i;
+                conductance_sum[r] += conductance_i;
+            }
         }
     }
 }

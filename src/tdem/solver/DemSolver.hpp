@@ -19,10 +19,12 @@ namespace tdem {
 struct DemSettings {
     Vec3 gravity{0.0, 0.0, -9.81}; ///< [m/s^2]
     double dt = 0.0;               ///< time step [s]; see rayleighTimeStep()
-    /// Verlet skin [m]; 0 picks 0.025 of the smallest diameter. The vectorised pair loop costs
+    /// Verlet skin [m]; 0 picks 0.01 of the smallest diameter. The vectorised pair loop costs
     /// the same for an entry that touches as for one that does not, so a short list pays: on the
-    /// paper's dense bed 0.025 d lists 2.9 entries per particle against 3.65 at 0.1 d and runs
-    /// 1.6x faster; a rebuild comes every ~skin/(2 v dt) steps (every step checks).
+    /// paper's dense bed 0.01 d lists 2.6 entries per particle, 0.025 d 2.9 and 0.1 d 3.65 (1.6x
+    /// slower than 0.025 d; 0.01 d is 9 % faster again and 12 bytes per particle smaller); a
+    /// rebuild comes every ~skin/(2 v dt) steps (every step checks), i.e. every ~10 000 steps
+    /// for a sphere moving at 4 mm/s at dt = 0.5 us.
     double skin = 0.0;
     /// Largest skin [m] a list build may take while spheres move fast; 0: the smallest radius
     /// when `skin` is 0 too, else `skin` (a skin that was chosen is kept). Each build takes

@@ -22,7 +22,7 @@ struct BenchmarkOptions {
     /// Couples an explicit heat step every DEM step (conductance network rebuilt from the
     /// current contacts, bottom wall isothermal, side adiabatic).
     bool heat = false;
-    /// Verlet skin [m]; 0: the solver's default (0.025 diameters of the smallest sphere).
+    /// Verlet skin [m]; 0: the solver's default (0.01 diameters of the smallest sphere).
     double skin = 0.0;
     /// The bed to make (default: the paper's); its count is replaced by each of `particles`.
     DenseBedSpec bed_spec;

@@ -9,7 +9,7 @@ double mechanicalTimeStep(const SimulationConfig& simulation, const Material& ma
 }
 
 double neighborSkin(const SimulationConfig& simulation, double max_radius) noexcept {
-    return simulation.neighbor_skin ? *simulation.neighbor_skin : 0.05 * max_radius;
+    return simulation.neighbor_skin ? *simulation.neighbor_skin : 0.02 * max_radius;
 }
 
 } // namespace tdem

@@ -84,7 +84,7 @@ struct SimulationConfig {
     double dt_fraction = 0.2; ///< dt as a fraction of the Rayleigh time [-], (0, 1]; warn > 0.3
     int threads = 0;          ///< OpenMP threads, 0 = the OpenMP default; `-j` overrides
     /// Verlet-list skin [m]: the list is rebuilt when a sphere has moved half of it. Absent:
-    /// 0.025 particle diameters (0.05 * the largest radius), grown at a rebuild up to the largest
+    /// 0.01 particle diameters (0.02 * the largest radius), grown at a rebuild up to the largest
     /// radius while spheres move fast (a list then lasts ~20 steps); set: that skin, always.
     std::optional<double> neighbor_skin;
 };
@@ -181,7 +181,7 @@ struct CaseConfig {
 double mechanicalTimeStep(const SimulationConfig& simulation, const Material& material,
                           double min_radius) noexcept;
 
-/// The Verlet-list skin [m]: simulation.neighbor_skin if set, else 0.025 diameters of a sphere of
+/// The Verlet-list skin [m]: simulation.neighbor_skin if set, else 0.01 diameters of a sphere of
 /// `max_radius` [m] (which the pipeline lets grow to `max_radius` while spheres move fast:
 /// DemSettings::max_skin).
 double neighborSkin(const SimulationConfig& simulation, double max_radius) noexcept;

@@ -398,7 +398,7 @@ TEST(CaseConfig, TimeStepAndSkinFollowTheirKeysOrDefaults) {
     EXPECT_NEAR(mechanicalTimeStep(simulation, Material{}, 0.002), 0.2 * 2.3938752e-6, 0.2 * 1e-13);
     simulation.dt = 1e-7;
     EXPECT_EQ(mechanicalTimeStep(simulation, Material{}, 0.002), 1e-7);
-    EXPECT_EQ(neighborSkin(simulation, 0.002), 0.05 * 0.002); // 0.025 diameters
+    EXPECT_EQ(neighborSkin(simulation, 0.002), 0.02 * 0.002); // 0.01 diameters
     simulation.neighbor_skin = 5e-4;
     EXPECT_EQ(neighborSkin(simulation, 0.002), 5e-4);
 }

@@ -59,7 +59,7 @@ TEST(DemSolver, DefaultSkinAndRayleighTimeUseSmallestParticle) {
     p.add({0.0, 0.0, 0.02}, 0.001);
     Walls walls;
     const DemSolver solver(p, walls, kGlass, settings(1e-7));
-    EXPECT_DOUBLE_EQ(solver.settings().skin, 0.025 * 0.002); // 0.025 of the smallest diameter
+    EXPECT_DOUBLE_EQ(solver.settings().skin, 0.01 * 0.002); // 0.01 of the smallest diameter
     // t_R is linear in R: half of Table 1's 2.3939e-6 s for R = 1 mm.
     EXPECT_NEAR(rayleighTime(p, kGlass), 0.5 * 2.3939e-6, 0.0001e-6);
 }
