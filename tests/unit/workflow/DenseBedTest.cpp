@@ -87,6 +87,32 @@ TEST(DenseBed, MadeBedIsAtRestAndItsStatisticsMatchABruteForceCount) {
     EXPECT_NEAR(bed.stats.solid_fraction, static_cast<double>(inside) / 40000.0, 0.0125);
 }
 
+TEST(DenseBed, ATallNarrowColumnComesOutAtRestNotLockedByWallFriction) {
+    // 300 spheres in a tube 2.5 radii wide: a 116 R column, where the side wall carries the
+    // weight. Stiffened with wall friction, the soft bed's overlaps stay locked in and the
+    // energy stored in the contacts grows with the modulus: 1.8e-4 J per sphere (108 m g R), and
+    // the bed springs apart (measured by making it so); stiffened against frictionless walls it
+    // relaxes to Hertz overlaps under the weight: 7.6e-8 J (0.05 m g R).
+    DenseBedSpec spec;
+    spec.count = 300;
+    spec.container_radius = 0.005;
+    spec.youngs_modulus = 5.0e8;
+    const DenseBed bed = makeDenseBed(spec);
+    ASSERT_GT(bed.stats.height, 100.0 * spec.radius);
+    Particles p = bed.particles;
+    Walls walls = bed.walls;
+    DemSettings settings;
+    settings.dt = 0.2 * rayleighTime(bed.materials.front(), spec.radius);
+    DemSolver solver(p, walls, bed.materials, settings);
+    const double weight_energy = p.massOf(0) * 9.81 * spec.radius; // m g R
+    EXPECT_LT(solver.elasticEnergy() / static_cast<double>(p.size()), weight_energy);
+    // And it stays at rest: after 2000 steps the spheres move at well under 1 mm/s (the locked
+    // bed: 6 mm/s).
+    solver.run(2000);
+    EXPECT_LT(p.kineticEnergy() / static_cast<double>(p.size()), 0.5 * p.massOf(0) * 1e-6);
+    EXPECT_GT(bed.stats.contacts_per_particle, 3.0);
+}
+
 TEST(DenseBed, CacheReadsBackTheSameBedAndRemakesForAnotherSpec) {
     test::TempDir dir("dense-bed");
     const DenseBedSpec spec = smallSpec();
@@ -158,8 +184,8 @@ TEST(Benchmark, ReportsWhatAnIndependentRunOfTheSameStepsGives) {
     const auto n = static_cast<double>(p.size());
     std::size_t least_bytes = 0;
     p.forEachArray([&](const auto& a) { least_bytes += a.size() * sizeof(a.front()); });
-    least_bytes += solver.neighbors().pairEntries() *
-                   (sizeof(TangentialHistory) + sizeof(std::uint32_t));
+    least_bytes +=
+        solver.neighbors().pairEntries() * (sizeof(TangentialHistory) + sizeof(std::uint32_t));
     double kinetic = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         const Vec3& v = p.velocity[i];
