@@ -95,7 +95,7 @@ void BM_HeatExplicitStep(benchmark::State& state) {
     BenchBed& b = bed();
     Particles particles = b.particles;
     HeatSolver solver;
-    const double dt = 0.9 * explicitStableTimeStep(b.graph, particles.heat_capacity);
+    const double dt = 0.9 * explicitStableTimeStep(b.graph, particles);
     for (auto _ : state) {
         solver.step(particles, b.graph, dt);
         benchmark::DoNotOptimize(particles.temperature.data());
@@ -133,7 +133,7 @@ void BM_HeatToSteady(benchmark::State& state) {
     settings.method = static_cast<HeatMethod>(state.range(0));
     // Explicit runs at 0.9 of its bound; the others at the dt given.
     const double dt = settings.method == HeatMethod::explicit_euler
-                          ? 0.9 * explicitStableTimeStep(b.graph, b.particles.heat_capacity)
+                          ? 0.9 * explicitStableTimeStep(b.graph, b.particles)
                           : static_cast<double>(state.range(1));
     std::size_t steps = 0;
     std::size_t factorizations = 0;

@@ -21,8 +21,10 @@ std::size_t Particles::add(const Vec3& position_m, double radius_m, std::uint16_
 
 void Particles::setDerived(std::span<const Material> materials) {
     m_density.clear();
+    m_specific_heat.clear();
     for (const Material& m : materials) {
         m_density.push_back(m.density);
+        m_specific_heat.push_back(m.heat_capacity);
     }
     for (std::size_t i = 0; i < size(); ++i) {
         if (material[i] >= materials.size()) {
@@ -33,7 +35,13 @@ void Particles::setDerived(std::span<const Material> materials) {
         const Material& m = materials[material[i]];
         const double mass = m.density * sphereVolume(radius[i]);
         inv_inertia[i] = 1.0 / (0.4 * mass * radius[i] * radius[i]);
-        heat_capacity[i] = mass * m.heat_capacity;
+    }
+}
+
+void Particles::heatCapacities(std::vector<double>& out) const {
+    out.resize(size());
+    for (std::size_t i = 0; i < size(); ++i) {
+        out[i] = heatCapacityOf(i);
     }
 }
 

@@ -28,9 +28,9 @@ public:
     std::vector<double> radius;          ///< [m]
     std::vector<double> temperature;     ///< [K]
     std::vector<double> heat_source;     ///< volumetric-free source per particle [W]
-    // Derived from radius and material by setDerived() (the mass is massOf()).
-    std::vector<double> inv_inertia;   ///< 1 / (2/5 m R^2) [1/(kg m^2)]; 1/m = 2/5 R^2 times it
-    std::vector<double> heat_capacity; ///< C = m c_p [J/K]
+    // Derived from radius and material by setDerived() (mass and heat capacity are massOf() and
+    // heatCapacityOf(): computed, not stored).
+    std::vector<double> inv_inertia; ///< 1 / (2/5 m R^2) [1/(kg m^2)]; 1/m = 2/5 R^2 times it
     // Per-step accumulators.
     std::vector<Vec3> force;       ///< [N]
     std::vector<Vec3> torque;      ///< [N m]
@@ -52,8 +52,8 @@ public:
     std::size_t add(const Vec3& position_m, double radius_m, std::uint16_t material_index = 0,
                     double temperature_K = 0.0);
 
-    /// Recomputes inertia and heat capacity from radius and material, and keeps the materials'
-    /// densities for massOf().
+    /// Recomputes the inertia from radius and material, and keeps the materials' densities and
+    /// specific heats for massOf() and heatCapacityOf().
     void setDerived(std::span<const Material> materials);
     /// rho 4/3 pi R^3 [kg], from the densities setDerived() was given: computed, not stored (8
     /// bytes per particle less; the contact pass computes it the same way).
@@ -63,6 +63,16 @@ public:
     }
     /// The densities per material that setDerived() was given [kg/m^3].
     const std::vector<double>& densities() const noexcept { return m_density; }
+    /// C = m c_p [J/K] (NaN before setDerived()).
+    double heatCapacityOf(std::size_t i) const noexcept {
+        return material[i] < m_specific_heat.size() ? massOf(i) * m_specific_heat[material[i]]
+                                                    : std::numeric_limits<double>::quiet_NaN();
+    }
+    /// Every particle's heatCapacityOf() into `out` (resized; no allocation once it is large
+    /// enough), for solvers that take the capacities as an array.
+    void heatCapacities(std::vector<double>& out) const;
+    /// The specific heats per material that setDerived() was given [J/(kg K)].
+    const std::vector<double>& specificHeats() const noexcept { return m_specific_heat; }
 
     /// Reorders all arrays so that new index k holds old particle order[k] (local only).
     void permute(std::span<const std::uint32_t> order);
@@ -83,14 +93,14 @@ private:
         f(self.temperature);
         f(self.heat_source);
         f(self.inv_inertia);
-        f(self.heat_capacity);
         f(self.force);
         f(self.torque);
         f(self.heat_flow);
     }
 
     std::size_t m_local_count = 0;
-    std::vector<double> m_density; ///< per material [kg/m^3], from setDerived()
+    std::vector<double> m_density;       ///< per material [kg/m^3], from setDerived()
+    std::vector<double> m_specific_heat; ///< per material [J/(kg K)], from setDerived()
 };
 
 } // namespace tdem

@@ -223,9 +223,8 @@ void DemSolver::forcePass(bool kick, bool heat) {
             if (ratio <= 1.0) {
                 double* __restrict temperature = p.temperature.data();
                 const double* __restrict heat_flow = p.heat_flow.data();
-                const double* __restrict capacity = p.heat_capacity.data();
                 for (std::size_t i = begin; i < end; ++i) {
-                    temperature[i] += heat_dt * heat_flow[i] / capacity[i];
+                    temperature[i] += heat_dt * heat_flow[i] / p.heatCapacityOf(i);
                 }
             }
         }
@@ -317,7 +316,7 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
     Vec3 sink_axis;
     double sink_heat = 0.0;
     double sink_conductance = 0.0;
-    std::uint32_t chunk_row_ends[kChunk + 1];
+    std::uint32_t chunk_row_ends[kChunk];
     // The row of the chunk's first entry (rows may be empty, and a row may span two chunks).
     std::uint32_t first_row = static_cast<std::uint32_t>(first);
     for (std::uint32_t e0 = row_start[first]; e0 < entries_end; e0 += kChunk) {
@@ -327,8 +326,8 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
         while (row_start[first_row + 1] <= e0) {
             ++first_row;
         }
-        // The owners without a branch per entry: count the rows ending at or before each entry
-        // of the chunk (one loop over its rows), then a running sum.
+        // The owners without a branch per entry: count at each entry of the chunk the rows that
+        // end there (one loop over the chunk's rows), then a running sum.
         std::fill(chunk_row_ends, chunk_row_ends + count, 0u);
         std::uint32_t last_row = first_row;
         while (row_start[last_row + 1] < e1) {
@@ -490,9 +489,8 @@ void DemSolver::finishRange(std::size_t first_block, std::size_t end_block, bool
 
     if constexpr (kHeat) {
         const double heat_dt = static_cast<double>(m_conduction->everyNSteps()) * dt;
-        const double* __restrict capacity = p.heat_capacity.data();
         for (std::size_t i = begin; i < end; ++i) {
-            heat_ratio = std::max(heat_ratio, heat_dt * conductance_out[i] / capacity[i]);
+            heat_ratio = std::max(heat_ratio, heat_dt * conductance_out[i] / p.heatCapacityOf(i));
         }
     }
     if (kick) {

@@ -5,7 +5,7 @@ namespace tdem {
 double storedHeat(const Particles& particles) noexcept {
     double sum = 0.0;
     for (std::size_t p = 0; p < particles.localCount(); ++p) {
-        sum += particles.heat_capacity[p] * particles.temperature[p];
+        sum += particles.heatCapacityOf(p) * particles.temperature[p];
     }
     return sum;
 }

@@ -116,17 +116,20 @@ std::size_t HeatSolver::factorizationCount() const noexcept {
 }
 
 void HeatSolver::checkSizes(const Particles& particles, const ConductanceGraph& graph) const {
-    if (graph.particleCount() != particles.size() ||
-        particles.heat_capacity.size() != particles.size()) {
+    if (graph.particleCount() != particles.size()) {
         throw Error(fmt::format("the conductance network was built for {} particles, but {} are "
                                 "given; rebuild it",
                                 graph.particleCount(), particles.size()));
+    }
+    if (!particles.empty() && particles.specificHeats().empty()) {
+        throw Error("the particles' heat capacities are unknown (Particles::setDerived was not "
+                    "called)");
     }
 }
 
 void HeatSolver::checkStability(const Particles& particles, const ConductanceGraph& graph,
                                 double dt) {
-    const double bound = explicitStableTimeStep(graph, particles.heat_capacity);
+    const double bound = explicitStableTimeStep(graph, particles);
     if (dt <= bound) {
         return;
     }
@@ -151,16 +154,15 @@ void HeatSolver::solveImplicit(const Particles& particles, const ConductanceGrap
     Implicit& im = *m_implicit;
     const double tdt = theta * dt;
     if (im.value_stamp != graph.valueStamp() || im.structure_stamp != graph.structureStamp() ||
-        im.scaled_dt != tdt || im.capacitiesChanged(particles.heat_capacity)) {
-        im.refactor(graph, particles.heat_capacity, tdt);
+        im.scaled_dt != tdt || im.capacitiesChanged(m_capacity)) {
+        im.refactor(graph, m_capacity, tdt);
     }
     const std::size_t n = particles.size();
     im.rhs.resize(static_cast<Eigen::Index>(n));
     const bool has_sources = !particles.heat_source.empty();
     for (std::size_t p = 0; p < n; ++p) {
-        im.rhs[static_cast<Eigen::Index>(p)] =
-            particles.heat_capacity[p] / tdt * particles.temperature[p] +
-            (has_sources ? particles.heat_source[p] : 0.0);
+        im.rhs[static_cast<Eigen::Index>(p)] = m_capacity[p] / tdt * particles.temperature[p] +
+                                               (has_sources ? particles.heat_source[p] : 0.0);
     }
     const auto wall_particle = graph.wallLinkParticle();
     const auto k_wall = graph.wallLinkConductance();
@@ -187,7 +189,7 @@ void HeatSolver::finishStep(Particles& particles, const ConductanceGraph& graph,
     const double* old_temperature = m_old_temperature.data();
     double* temperature = particles.temperature.data();
     const double* heat_flow = particles.heat_flow.data();
-    const double* capacity = particles.heat_capacity.data();
+    const double* capacity = m_capacity.data();
 #pragma omp parallel for schedule(static) if (n >= thermal_parallel_min_items)
     for (std::int64_t p = 0; p < n; ++p) {
         temperature[p] = old_temperature[p] + dt * heat_flow[p] / capacity[p];
@@ -209,6 +211,7 @@ void HeatSolver::step(Particles& particles, const ConductanceGraph& graph, doubl
         throw Error(fmt::format("heat time step must be positive and finite, got {}", dt));
     }
     checkSizes(particles, graph);
+    particles.heatCapacities(m_capacity);
     m_old_temperature.assign(particles.temperature.begin(), particles.temperature.end());
     switch (m_settings.method) {
     case HeatMethod::explicit_euler:

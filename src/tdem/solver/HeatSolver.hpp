@@ -65,6 +65,7 @@ private:
     HeatBalance m_balance;
     std::vector<double> m_link_flux;
     std::vector<double> m_old_temperature;
+    std::vector<double> m_capacity; ///< Particles::heatCapacities() of the step
     std::unique_ptr<Implicit> m_implicit;
     std::uint64_t m_warned_value_stamp = 0;
 };

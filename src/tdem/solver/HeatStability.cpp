@@ -8,8 +8,7 @@
 
 namespace tdem {
 
-double explicitStableTimeStep(const ConductanceGraph& graph,
-                              std::span<const double> heat_capacity) {
+double explicitStableTimeStep(const ConductanceGraph& graph, const Particles& particles) {
     const auto total = graph.totalConductance();
     const std::int64_t n = static_cast<std::int64_t>(graph.particleCount());
     double bound = std::numeric_limits<double>::infinity();
@@ -17,7 +16,8 @@ double explicitStableTimeStep(const ConductanceGraph& graph,
                                                     : bound) if (n >= thermal_parallel_min_items)
     for (std::int64_t p = 0; p < n; ++p) {
         if (total[p] > 0.0) {
-            bound = std::min(bound, heat_capacity[p] / total[p]);
+            bound =
+                std::min(bound, particles.heatCapacityOf(static_cast<std::size_t>(p)) / total[p]);
         }
     }
     return bound;

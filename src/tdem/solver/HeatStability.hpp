@@ -2,8 +2,6 @@
 
 #include "tdem/thermal/ConductanceGraph.hpp"
 
-#include <span>
-
 namespace tdem {
 
 /// The explicit (forward Euler) time-step bound dt_max = min_i C_i / sum_j k_ij [s], the sum over
@@ -11,6 +9,6 @@ namespace tdem {
 /// temperature is a convex combination of old ones (no overshoot, maximum principle); forward
 /// Euler stays stable, though oscillating, up to twice it (Gershgorin). Particles without
 /// conductances impose nothing: the result is +infinity for a network without links.
-double explicitStableTimeStep(const ConductanceGraph& graph, std::span<const double> heat_capacity);
+double explicitStableTimeStep(const ConductanceGraph& graph, const Particles& particles);
 
 } // namespace tdem

@@ -67,8 +67,8 @@ SteadyState solveSteadyState(Particles& particles, const ConductanceGraph& graph
         if (anchored[root]) {
             row[p] = rows++;
         } else {
-            cluster_heat[root] += particles.heat_capacity[p] * particles.temperature[p];
-            cluster_capacity[root] += particles.heat_capacity[p];
+            cluster_heat[root] += particles.heatCapacityOf(p) * particles.temperature[p];
+            cluster_capacity[root] += particles.heatCapacityOf(p);
             cluster_source[root] += source(p);
             ++result.floating_particles;
         }

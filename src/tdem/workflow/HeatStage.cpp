@@ -109,7 +109,7 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
                                                      delta_t);
     }
     const double probe_steady = binTemperature(probe_weights, steady_bed.temperature)[0];
-    const double explicit_bound = explicitStableTimeStep(graph, bed.heat_capacity);
+    const double explicit_bound = explicitStableTimeStep(graph, bed);
     summary["explicit_stable_dt"] = explicit_bound;
 
     if (heat.solver == HeatSolverKind::Steady) {

@@ -83,7 +83,7 @@ StateById stateById(const DemSolver& solver) {
             values.insert(values.end(), {v->x, v->y, v->z});
         }
         values.insert(values.end(), {p.radius[i], p.temperature[i], p.heat_source[i],
-                                     p.inv_inertia[i], p.heat_capacity[i], p.heat_flow[i]});
+                                     p.inv_inertia[i], p.heatCapacityOf(i), p.heat_flow[i]});
     }
     for (std::uint32_t i = 0; i + 1 < list.row_start.size(); ++i) {
         for (std::uint32_t e = list.row_start[i]; e < list.row_start[i + 1]; ++e) {

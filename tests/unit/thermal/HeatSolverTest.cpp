@@ -45,12 +45,12 @@ double expectedBound() {
 
 TEST(HeatStability, BoundIsMinCapacityOverTotalConductance) {
     Pair p;
-    EXPECT_NEAR(explicitStableTimeStep(p.graph, p.particles.heat_capacity), expectedBound(),
+    EXPECT_NEAR(explicitStableTimeStep(p.graph, p.particles), expectedBound(),
                 1e-14 * expectedBound());
     ConductanceGraph empty;
     Particles none;
     empty.build(none, p.materials, PairContacts{}, WallContacts{}, p.conditions, {});
-    EXPECT_TRUE(std::isinf(explicitStableTimeStep(empty, none.heat_capacity)));
+    EXPECT_TRUE(std::isinf(explicitStableTimeStep(empty, none)));
 }
 
 TEST(HeatSolver, ExplicitRefusesStepsAboveTheBoundAndSaysWhy) {
@@ -146,7 +146,7 @@ TEST(HeatSolver, ExplicitTemperaturesDoNotDependOnThreadCount) {
         ConductanceGraph graph;
         graph.build(particles, materials, pairs, wall_contacts, conditions, {});
         HeatSolver solver;
-        const double dt = 0.9 * explicitStableTimeStep(graph, particles.heat_capacity);
+        const double dt = 0.9 * explicitStableTimeStep(graph, particles);
         for (int s = 0; s < 30; ++s) {
             solver.step(particles, graph, dt);
         }

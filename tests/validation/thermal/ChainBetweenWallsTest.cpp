@@ -160,7 +160,7 @@ TEST(ChainBetweenWalls, TransientMatchesTheExactLumpedSolution) {
         const Eigen::VectorXd expected = exact(solver.balance().time);
         double worst = 0.0;
         for (int k = 0; k < chain_length; ++k) {
-            EXPECT_NEAR(bed.particles.heat_capacity[k], capacity[k], 1e-14 * capacity[k]);
+            EXPECT_NEAR(bed.particles.heatCapacityOf(k), capacity[k], 1e-14 * capacity[k]);
             worst = std::max(worst, std::abs(bed.particles.temperature[k] - expected[k]));
         }
         return worst;

@@ -121,8 +121,8 @@ HeatRun run(const Options& o, std::uint64_t steps) {
     r.position = p.position;
     r.temperature = p.temperature;
     r.stored_change = storedHeat(p) - stored_start;
-    for (const double c : p.heat_capacity) {
-        r.total_capacity += c;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        r.total_capacity += p.heatCapacityOf(i);
     }
     r.balance = o.fused ? solver.conduction()->balance() : heat.balance();
     r.cross_slots = solver.neighbors().blocks().slots();
@@ -260,7 +260,7 @@ TEST(ContactConduction, OneStepOfTwoTouchingSpheresAndAWallByHand) {
             const double a_wall = std::sqrt(factor * kRadius * wall_contacts.overlap[0]);
             const double k_pair = 1.0 / (2.0 * test::referenceHalfResistance(name, kappa, a_pair));
             const double k_wall = 1.0 / test::referenceHalfResistance(name, kappa, a_wall);
-            const double c = p.heat_capacity[0];
+            const double c = p.heatCapacityOf(0);
             const double dt = 10.0 * settings.dt;
             const double t0 = 300.0 + dt * (k_pair * 50.0 + k_wall * 200.0) / c;
             const double t1 = 350.0 - dt * k_pair * 50.0 / c;

@@ -44,8 +44,8 @@ struct Relaxation {
 
 Relaxation relax(const std::string& law, HeatMethod method, double dt_over_tau, double t_over_tau) {
     test::Bed bed = twoSpheres(law, ContactRadiusModel::geometric);
-    const double c1 = bed.particles.heat_capacity[0];
-    const double c2 = bed.particles.heat_capacity[1];
+    const double c1 = bed.particles.heatCapacityOf(0);
+    const double c2 = bed.particles.heatCapacityOf(1);
     const double k = referenceConductance(law, ContactRadiusModel::geometric);
     const double rate = k * (1.0 / c1 + 1.0 / c2);
     HeatSettings settings;
