@@ -272,7 +272,7 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
     Vec3* __restrict force_sum = p.force.data();
     Vec3* __restrict axis_sum = p.torque.data(); // sum of n x F_t until finishRange
     double* __restrict heat_sum = p.heat_flow.data();
-    double* __restrict conductance_sum = m_conductance_sum.data();
+    float* __restrict conductance_sum = m_conductance_sum.data();
     Vec3* __restrict cross_force = m_cross_force.data();
     std::uint32_t* __restrict cross_source = m_cross_source.data();
     double* __restrict cross_conductance = m_cross_conductance.data();
@@ -281,7 +281,7 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
         axis_sum[i] = Vec3{};
         if constexpr (kHeat) {
             heat_sum[i] = 0.0;
-            conductance_sum[i] = 0.0;
+            conductance_sum[i] = 0.0f;
         }
     }
 
@@ -315,7 +315,7 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
     Vec3 sink_force;
     Vec3 sink_axis;
     double sink_heat = 0.0;
-    double sink_conductance = 0.0;
+    float sink_conductance = 0.0f;
     std::uint32_t chunk_row_ends[kChunk];
     // The row of the chunk's first entry (rows may be empty, and a row may span two chunks).
     std::uint32_t first_row = static_cast<std::uint32_t>(first);
@@ -369,7 +369,7 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
                     heat_i += flow;
                     conductance_i += k;
                     (inside ? heat_sum[j] : sink_heat) -= flow;
-                    (inside ? conductance_sum[j] : sink_conductance) += k;
+                    (inside ? conductance_sum[j] : sink_conductance) += static_cast<float>(k);
                     cross_conductance[slot] = k;
                 }
                 slot += inside ? 0u : 1u;
@@ -378,7 +378,7 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
             axis_sum[r] += axis_i;
             if constexpr (kHeat) {
                 heat_sum[r] += heat_i;
-                conductance_sum[r] += conductance_i;
+                conductance_sum[r] += static_cast<float>(conductance_i);
             }
         }
     }
@@ -397,7 +397,7 @@ void DemSolver::finishRange(std::size_t first_block, std::size_t end_block, bool
     Vec3* __restrict force_out = p.force.data();
     Vec3* __restrict torque_out = p.torque.data();
     double* __restrict heat_out = p.heat_flow.data();
-    double* __restrict conductance_out = m_conductance_sum.data();
+    float* __restrict conductance_out = m_conductance_sum.data();
 
     // The cross entries aimed at these blocks, in slot order (j is the entry's second particle).
     // n x F_t = n x F (n x n = 0), n from the positions: the torque axis costs a square root
@@ -419,7 +419,7 @@ void DemSolver::finishRange(std::size_t first_block, std::size_t end_block, bool
         torque_out[j] += cross(normal, cross_force[s]);
         if constexpr (kHeat) {
             heat_out[j] += cross_conductance[s] * (temperature[i] - temperature[j]);
-            conductance_out[j] += cross_conductance[s];
+            conductance_out[j] += static_cast<float>(cross_conductance[s]);
         }
     }
     const std::size_t begin = blocks.firstParticle(first_block);
@@ -474,7 +474,7 @@ void DemSolver::finishRange(std::size_t first_block, std::size_t end_block, bool
                             m_conduction->wallCoefficient(p.material[i]) *
                             std::sqrt(m_conduction->radiusFactor() * ri * g.overlap);
                         const double flow = k_wall * (condition.temperature - temperature[i]);
-                        conductance_out[i] += k_wall;
+                        conductance_out[i] += static_cast<float>(k_wall);
                         heat_out[i] += flow;
                         block_heat += flow;
                     }

@@ -186,8 +186,10 @@ private:
     std::vector<Vec3> m_block_wall_force;
     std::optional<ContactConduction> m_conduction;
     std::vector<double> m_cross_conductance; ///< per cross slot [W/K]
-    std::vector<double> m_conductance_sum;   ///< per particle, sum_j k_ij [W/K]
-    std::vector<double> m_block_wall_heat;   ///< per block and wall, heat into the bed [W]
+    /// Per particle, sum_j k_ij [W/K], only for the stability check (dt sum_j k_ij / C_i <= 1):
+    /// single precision (7 digits) is plenty there and saves 4 bytes per particle.
+    std::vector<float> m_conductance_sum;
+    std::vector<double> m_block_wall_heat; ///< per block and wall, heat into the bed [W]
     std::vector<double> m_wall_heat_flow;
     std::vector<double> m_thread_heat_ratio;
 
