@@ -13,7 +13,7 @@ mkdir -p "$work"
 bed="$work/tdem-bench-bed-$particles.csv"
 
 # One Verlet skin for every code: 0.1 diameters of the bench bed's 2 mm spheres (the peers'
-# usual choice; tdem's own default is 0.025 diameters, see docs/performance.md).
+# usual choice; tdem's own default is 0.01 diameters, see docs/performance.md).
 skin=0.0004
 # tdem first: it makes (or reads) the bed and says the dt it uses.
 "$tdem" bench --particles "$particles" --threads 1 --steps "$steps" --bed "$bed" --skin "$skin" \
