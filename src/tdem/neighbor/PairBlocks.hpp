@@ -39,7 +39,10 @@ public:
         return m_cross_start.empty() ? 0 : m_cross_start.size() - 1;
     }
     std::size_t size() const noexcept { return m_size; }
-    std::size_t firstParticle(std::size_t b) const noexcept { return b * m_size; }
+    /// The first particle of block b; for b = count(), the particle count.
+    std::size_t firstParticle(std::size_t b) const noexcept {
+        return std::min(b * m_size, m_particles);
+    }
     std::size_t endParticle(std::size_t b) const noexcept {
         return std::min((b + 1) * m_size, m_particles);
     }

@@ -18,10 +18,10 @@ namespace tdem {
 ///
 /// This is the static path's arithmetic (ConductanceGraph + explicit HeatSolver) without building
 /// a graph: the pair loop that computes a contact's force also computes its conductance, and the
-/// per-particle gather that sums forces sums heat flows, in the same fixed order (so temperatures
-/// do not depend on the thread count either). It relies on every law's half-resistance being
-/// c / (kappa a) (all four are): then k = g_ij a with g_ij = 1 / (r_i(1) + r_j(1)) computed once
-/// per material pair; the constructor checks it.
+/// pass that adds the forces to the particles adds the heat flows, in the same fixed order
+/// (PairBlocks; so temperatures do not depend on the thread count either). It relies on every law's
+/// half-resistance being c / (kappa a) (all four are): then k = g_ij a with g_ij = 1 / (r_i(1) +
+/// r_j(1)) computed once per material pair; the constructor checks it.
 class ContactConduction {
 public:
     /// `walls[w]` is wall w's thermal boundary (indexed like Walls::walls); every_n_steps >= 1.

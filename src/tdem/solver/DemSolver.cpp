@@ -209,7 +209,7 @@ void DemSolver::forcePass(bool kick, bool heat) {
         }
 #pragma omp barrier
         const std::size_t begin = blocks.firstParticle(first_block);
-        const std::size_t end = end_block == blocks.count() ? n : blocks.firstParticle(end_block);
+        const std::size_t end = blocks.firstParticle(end_block);
         if (heat) {
             finishRange<true>(first_block, end_block, kick, m_thread_heat_ratio[t]);
         } else {
@@ -423,8 +423,7 @@ void DemSolver::finishRange(std::size_t first_block, std::size_t end_block, bool
         }
     }
     const std::size_t begin = blocks.firstParticle(first_block);
-    const std::size_t end =
-        end_block == blocks.count() ? p.size() : blocks.firstParticle(end_block);
+    const std::size_t end = blocks.firstParticle(end_block);
     for (std::size_t i = begin; i < end; ++i) {
         torque_out[i] = torque_out[i] * (-radius[i]);
         if constexpr (kHeat) {

@@ -58,9 +58,9 @@ void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
     const std::uint32_t* __restrict owner = a.owner;
     const std::uint32_t* __restrict neighbor = a.neighbor + begin;
     TangentialHistory* __restrict history = a.history + begin;
-    Vec3* __restrict entry_force = a.force;
-    Vec3* __restrict entry_axis = a.axis;
-    double* __restrict entry_conductance = heat.conductance;
+    Vec3* __restrict chunk_force = a.force;
+    Vec3* __restrict chunk_axis = a.axis;
+    double* __restrict chunk_conductance = heat.conductance;
     const double* __restrict coefficient = heat.coefficient;
     const std::size_t materials = heat.materials;
     const double sqrt_radius_factor = std::sqrt(heat.radius_factor);
@@ -95,8 +95,8 @@ void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
             kOneMaterial ? single : table.constants(type[i], type[j]), k, sqrt_r_eff, dt, h);
         history[e].spring_force = select(touching, h.spring_force, zero);
         history[e].overlap = touching ? h.overlap : 0.0;
-        entry_force[e] = select(touching, c.force, zero);
-        entry_axis[e] = select(touching, cross(normal, c.tangential), zero);
+        chunk_force[e] = select(touching, c.force, zero);
+        chunk_axis[e] = select(touching, cross(normal, c.tangential), zero);
         if constexpr (kHeat) {
             // ConductanceGraph's contact radius a = sqrt(factor R* delta), from the square roots
             // the force already took (the same to an ulp or two; NaN where apart, not selected).
@@ -104,7 +104,7 @@ void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
                 kOneMaterial ? single_coefficient : coefficient[type[i] * materials + type[j]];
             const double contact_radius =
                 sqrt_radius_factor * sqrt_r_eff * std::sqrt(reach - distance);
-            entry_conductance[e] = touching ? g * contact_radius : 0.0;
+            chunk_conductance[e] = touching ? g * contact_radius : 0.0;
         }
     }
 }
