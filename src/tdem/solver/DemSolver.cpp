@@ -197,23 +197,39 @@ void DemSolver::forcePass(bool kick, bool heat) {
     const double heat_dt = heat ? static_cast<double>(m_conduction->everyNSteps()) * dt : 0.0;
     m_thread_heat_ratio.assign(static_cast<std::size_t>(m_parallel ? omp_get_max_threads() : 1),
                                0.0);
+    m_block_deferred.resize(blocks.count());
 #pragma omp parallel if (m_parallel)
     {
         const auto threads = static_cast<std::size_t>(omp_get_num_threads());
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
         // Consecutive blocks with about equal shares of the entries (every entry costs the same).
+        // A block is finished (slots, walls, kick) by its thread right after its pairs, while its
+        // particles are in cache, when every block whose pairs reach into it is this thread's
+        // and comes before it; the others, near the shares' seams, whose particles another
+        // thread may still be reading, wait for the barrier.
         const std::size_t first_block = firstBlockOfShare(t, threads);
         const std::size_t end_block = firstBlockOfShare(t + 1, threads);
         for (std::size_t b = first_block; b < end_block; ++b) {
+            m_block_deferred[b] = blocks.firstSource(b) < first_block;
+        }
+        double& heat_ratio = m_thread_heat_ratio[t];
+        const auto finish = [&](std::size_t b) {
+            heat ? finishRange<true>(b, b + 1, kick, heat_ratio)
+                 : finishRange<false>(b, b + 1, kick, heat_ratio);
+        };
+        for (std::size_t b = first_block; b < end_block; ++b) {
             heat ? pairBlock<true>(b) : pairBlock<false>(b);
+            if (!m_block_deferred[b]) {
+                finish(b);
+            }
         }
 #pragma omp barrier
-        const std::size_t begin = blocks.firstParticle(first_block);
-        const std::size_t end = blocks.firstParticle(end_block);
-        if (heat) {
-            finishRange<true>(first_block, end_block, kick, m_thread_heat_ratio[t]);
-        } else {
-            finishRange<false>(first_block, end_block, kick, m_thread_heat_ratio[t]);
+        // The deferred blocks, dealt out in turn (each block's sums have the same order
+        // whichever thread adds them).
+        for (std::size_t b = 0, k = 0; b < blocks.count(); ++b) {
+            if (m_block_deferred[b] && k++ % threads == t) {
+                finish(b);
+            }
         }
         if (heat) {
             // Neighbours' temperatures were read above: update only when all threads are done.
@@ -223,7 +239,8 @@ void DemSolver::forcePass(bool kick, bool heat) {
             if (ratio <= 1.0) {
                 double* __restrict temperature = p.temperature.data();
                 const double* __restrict heat_flow = p.heat_flow.data();
-                for (std::size_t i = begin; i < end; ++i) {
+                const std::size_t end = blocks.firstParticle(end_block);
+                for (std::size_t i = blocks.firstParticle(first_block); i < end; ++i) {
                     temperature[i] += heat_dt * heat_flow[i] / p.heatCapacityOf(i);
                 }
             }

@@ -47,6 +47,7 @@ struct State {
     std::size_t wall_contacts = 0;
     std::size_t cross_slots = 0; ///< at the end (PairBlocks)
     std::size_t entries = 0;     ///< list entries at the end
+    std::size_t deferred_blocks = 0; ///< finished after the contact pass's barrier, last step
 };
 
 struct FallOptions {
@@ -89,6 +90,7 @@ State fall(const FallOptions& o) {
     state.builds = solver.neighbors().builds();
     state.cross_slots = solver.neighbors().blocks().slots();
     state.entries = solver.neighbors().pairEntries();
+    state.deferred_blocks = solver.deferredBlocks();
     return state;
 }
 
@@ -128,6 +130,10 @@ TEST(Determinism, OneAndTwoThreadsAgreeBitwiseWhenManyEntriesCrossBlocks) {
     const State two = fall(o);
     EXPECT_GT(4 * one.cross_slots, one.entries);
     EXPECT_GT(one.cross_slots, 30u);
+    // One thread finishes every block right after its pairs; two leave the blocks at the seam
+    // of their shares for after the barrier.
+    EXPECT_EQ(one.deferred_blocks, 0u);
+    EXPECT_GT(two.deferred_blocks, 0u);
     expectSameState(one, two);
 }
 
