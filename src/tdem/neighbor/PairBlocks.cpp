@@ -29,18 +29,12 @@ void PairBlocks::build(std::span<const std::uint32_t> row_start,
         m_cross_start[b + 1] = m_cross_start[b] + cross + 1; // + the spare slot
     }
     m_cross_target.resize(m_cross_start[blocks]);
-    m_first_source.resize(blocks);
-    for (std::size_t b = 0; b < blocks; ++b) {
-        m_first_source[b] = static_cast<std::uint32_t>(b);
-    }
     for (std::size_t b = 0; b < blocks; ++b) {
         const std::size_t end = endParticle(b);
         std::uint32_t s = m_cross_start[b];
         for (std::uint32_t e = row_start[firstParticle(b)]; e < row_start[end]; ++e) {
             if (neighbor[e] >= end) {
                 m_cross_target[s++] = neighbor[e];
-                std::uint32_t& source = m_first_source[neighbor[e] / m_size];
-                source = std::min(source, static_cast<std::uint32_t>(b));
             }
         }
         m_cross_target[s] = kSpare;
@@ -63,7 +57,7 @@ std::size_t PairBlocks::memoryBytes() const noexcept {
         return v.capacity() * sizeof(std::uint32_t);
     };
     return bytes(m_cross_start) + bytes(m_cross_target) + bytes(m_incoming_start) +
-           bytes(m_incoming_slot) + bytes(m_first_source);
+           bytes(m_incoming_slot);
 }
 
 } // namespace tdem

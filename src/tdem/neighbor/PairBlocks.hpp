@@ -60,10 +60,6 @@ public:
     const std::vector<std::uint32_t>& incomingSlots() const noexcept { return m_incoming_slot; }
     /// The particle j of each slot's entry (kSpare for a block's spare slot).
     const std::vector<std::uint32_t>& slotTarget() const noexcept { return m_cross_target; }
-    /// The first block with a cross entry into block b (b when none): block b's particles are
-    /// read by the pairs of blocks [firstSource(b), b] only, and its sums are complete once
-    /// those are done.
-    std::uint32_t firstSource(std::size_t b) const noexcept { return m_first_source[b]; }
 
     std::size_t memoryBytes() const noexcept;
 
@@ -74,7 +70,6 @@ private:
     std::vector<std::uint32_t> m_cross_target;
     std::vector<std::uint32_t> m_incoming_start;
     std::vector<std::uint32_t> m_incoming_slot;
-    std::vector<std::uint32_t> m_first_source;
 };
 
 } // namespace tdem

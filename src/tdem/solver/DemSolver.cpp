@@ -195,40 +195,45 @@ void DemSolver::forcePass(bool kick, bool heat) {
         m_block_wall_heat.resize(blocks.count() * m_walls.size());
     }
     const double heat_dt = heat ? static_cast<double>(m_conduction->everyNSteps()) * dt : 0.0;
-    m_thread_heat_ratio.assign(static_cast<std::size_t>(m_parallel ? omp_get_max_threads() : 1),
-                               0.0);
-    m_block_deferred.resize(blocks.count());
-#pragma omp parallel if (m_parallel)
+    const std::size_t threads = m_parallel ? static_cast<std::size_t>(omp_get_max_threads()) : 1;
+    m_thread_heat_ratio.assign(threads, 0.0);
+    m_share_start.resize(threads + 1);
+    for (std::size_t t = 0; t <= threads; ++t) {
+        m_share_start[t] = firstBlockOfShare(t, threads);
+    }
+    // One thread finishes each block (slots, walls, kick) right after its pairs, while its
+    // particles are in cache: every block reaching into it comes before it (4-5 % faster at
+    // 100 000 spheres). Several threads finish their shares after a barrier: finishing early
+    // would have to leave out the blocks that another share's pairs still read (4 of the
+    // 7500-sphere bed's 15 blocks on 2 threads), which unbalances the threads, and handing
+    // those to the idle thread moves their particles between the cores' caches: both measured
+    // 5-8 % slower on 2 threads.
+    const bool finish_early = threads == 1;
+#pragma omp parallel num_threads(threads) if (m_parallel)
     {
-        const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+        // A smaller team than planned (a nested region) takes the shares in turn: a share's
+        // pairs read only its own and later shares' particles.
+        const auto team = static_cast<std::size_t>(omp_get_num_threads());
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
-        // Consecutive blocks with about equal shares of the entries (every entry costs the same).
-        // A block is finished (slots, walls, kick) by its thread right after its pairs, while its
-        // particles are in cache, when every block whose pairs reach into it is this thread's
-        // and comes before it; the others, near the shares' seams, whose particles another
-        // thread may still be reading, wait for the barrier.
-        const std::size_t first_block = firstBlockOfShare(t, threads);
-        const std::size_t end_block = firstBlockOfShare(t + 1, threads);
-        for (std::size_t b = first_block; b < end_block; ++b) {
-            m_block_deferred[b] = blocks.firstSource(b) < first_block;
-        }
         double& heat_ratio = m_thread_heat_ratio[t];
         const auto finish = [&](std::size_t b) {
             heat ? finishRange<true>(b, b + 1, kick, heat_ratio)
                  : finishRange<false>(b, b + 1, kick, heat_ratio);
         };
-        for (std::size_t b = first_block; b < end_block; ++b) {
-            heat ? pairBlock<true>(b) : pairBlock<false>(b);
-            if (!m_block_deferred[b]) {
-                finish(b);
+        for (std::size_t share = t; share < threads; share += team) {
+            for (std::size_t b = m_share_start[share]; b < m_share_start[share + 1]; ++b) {
+                heat ? pairBlock<true>(b) : pairBlock<false>(b);
+                if (finish_early) {
+                    finish(b);
+                }
             }
         }
+        if (!finish_early) {
 #pragma omp barrier
-        // The deferred blocks, dealt out in turn (each block's sums have the same order
-        // whichever thread adds them).
-        for (std::size_t b = 0, k = 0; b < blocks.count(); ++b) {
-            if (m_block_deferred[b] && k++ % threads == t) {
-                finish(b);
+            for (std::size_t share = t; share < threads; share += team) {
+                for (std::size_t b = m_share_start[share]; b < m_share_start[share + 1]; ++b) {
+                    finish(b);
+                }
             }
         }
         if (heat) {
@@ -239,9 +244,11 @@ void DemSolver::forcePass(bool kick, bool heat) {
             if (ratio <= 1.0) {
                 double* __restrict temperature = p.temperature.data();
                 const double* __restrict heat_flow = p.heat_flow.data();
-                const std::size_t end = blocks.firstParticle(end_block);
-                for (std::size_t i = blocks.firstParticle(first_block); i < end; ++i) {
-                    temperature[i] += heat_dt * heat_flow[i] / p.heatCapacityOf(i);
+                for (std::size_t share = t; share < threads; share += team) {
+                    const std::size_t end = blocks.firstParticle(m_share_start[share + 1]);
+                    for (std::size_t i = blocks.firstParticle(m_share_start[share]); i < end; ++i) {
+                        temperature[i] += heat_dt * heat_flow[i] / p.heatCapacityOf(i);
+                    }
                 }
             }
         }

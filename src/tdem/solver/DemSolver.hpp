@@ -66,9 +66,8 @@ double rayleighTime(const Particles& particles, std::span<const Material> materi
 ///      into its particles in entry order and puts those of pairs reaching a later block into
 ///      slots (parallel over blocks); then each block adds the slots aimed at it in slot order,
 ///      then its wall contacts in wall order, then gravity: an order fixed by the list, so the
-///      result does not depend on the thread count. A block is finished so right after its own
-///      pairs (still in cache) unless another thread's blocks reach into it; those wait for a
-///      barrier.
+///      result does not depend on the thread count. One thread finishes each block so right
+///      after its own pairs (still in cache); several finish their shares after a barrier.
 ///   5. v += dt/2 a, w += dt/2 alpha           (second half kick, block by block with 4's sums)
 ///   6. with conduction enabled, on every every_n_steps-th step: the heat flows, summed in 4's
 ///      pass from conductances the pair loop computes beside the forces, advance T (explicit
@@ -152,8 +151,8 @@ private:
     template <bool kHeat>
     void pairBlock(std::size_t b) noexcept;
     /// The rest of forcePass() for blocks [first_block, end_block), on one thread, once the pairs
-    /// of every block reaching into them are done (PairBlocks::firstSource): the cross slots
-    /// aimed at them, the torques, the walls, the kick.
+    /// of every block reaching into them are done (the earlier blocks' on one thread, all on
+    /// several): the cross slots aimed at them, the torques, the walls, the kick.
     template <bool kHeat>
     void finishRange(std::size_t first_block, std::size_t end_block, bool kick,
                      double& heat_ratio) noexcept;
@@ -196,15 +195,9 @@ private:
     std::vector<double> m_block_wall_heat; ///< per block and wall, heat into the bed [W]
     std::vector<double> m_wall_heat_flow;
     std::vector<double> m_thread_heat_ratio;
-    std::vector<char> m_block_deferred; ///< per block: finished after the contact pass's barrier
+    std::vector<std::size_t> m_share_start; ///< per thread, its share's first block; then the count
 
 public:
-    /// Blocks the last contact pass finished after its barrier: those another thread's pairs
-    /// reach into (0 on one thread).
-    std::size_t deferredBlocks() const noexcept {
-        return static_cast<std::size_t>(
-            std::count(m_block_deferred.begin(), m_block_deferred.end(), char{1}));
-    }
     /// Heap bytes of the solver's per-entry arrays and its neighbour list (not the particles),
     /// for memory-per-particle reports.
     std::size_t memoryBytes() const noexcept;

@@ -2,7 +2,6 @@
 
 #include "tdem/neighbor/NeighborList.hpp"
 
-#include <algorithm>
 #include <cstdint>
 #include <gtest/gtest.h>
 #include <vector>
@@ -11,8 +10,7 @@ namespace tdem::test {
 
 /// Checks list.blocks() against the rows, recomputed here entry by entry: blocks of
 /// PairBlocks::blockSize(n) particles, a slot for each entry whose j lies beyond its row's block
-/// (numbered in entry order), per block the slots aimed at it, ascending, and the first block
-/// reaching into it.
+/// (numbered in entry order), and per block the slots aimed at it, ascending.
 inline void expectBlocksMatch(const NeighborList& list) {
     const PairBlocks& blocks = list.blocks();
     const std::size_t n = list.row_start.size() - 1;
@@ -21,10 +19,6 @@ inline void expectBlocksMatch(const NeighborList& list) {
     ASSERT_EQ(blocks.count(), (n + size - 1) / size);
     std::vector<std::uint32_t> targets;
     std::vector<std::vector<std::uint32_t>> incoming(blocks.count());
-    std::vector<std::uint32_t> first_source(blocks.count());
-    for (std::size_t b = 0; b < blocks.count(); ++b) {
-        first_source[b] = static_cast<std::uint32_t>(b);
-    }
     for (std::size_t b = 0; b < blocks.count(); ++b) {
         ASSERT_EQ(blocks.firstSlot(b), targets.size()) << "block " << b;
         // A spare slot ends every block's range.
@@ -33,8 +27,6 @@ inline void expectBlocksMatch(const NeighborList& list) {
                 const std::uint32_t j = list.neighbor[e];
                 if (j / size != b) {
                     incoming[j / size].push_back(static_cast<std::uint32_t>(targets.size()));
-                    first_source[j / size] =
-                        std::min(first_source[j / size], static_cast<std::uint32_t>(b));
                     targets.push_back(j);
                 }
             }
@@ -47,7 +39,6 @@ inline void expectBlocksMatch(const NeighborList& list) {
             blocks.incomingSlots().begin() + blocks.incomingBegin(b),
             blocks.incomingSlots().begin() + blocks.incomingBegin(b + 1));
         EXPECT_EQ(got, incoming[b]) << "slots aimed at block " << b;
-        EXPECT_EQ(blocks.firstSource(b), first_source[b]) << "block " << b;
     }
 }
 

@@ -50,26 +50,6 @@ TEST(PairBlocks, CrossEntriesGetSlotsInEntryOrderAndEachBlockItsIncomingSlots) {
     EXPECT_EQ(std::vector<std::uint32_t>(incoming.begin() + blocks.incomingBegin(2),
                                          incoming.begin() + blocks.incomingBegin(3)),
               (std::vector<std::uint32_t>{1, 4, 5})); // 1050, 1024 and 1099
-    // Block 2's particles are read by blocks 0 (1050) and 1 (1024, 1099), block 1's by block 0.
-    EXPECT_EQ(blocks.firstSource(0), 0u);
-    EXPECT_EQ(blocks.firstSource(1), 0u);
-    EXPECT_EQ(blocks.firstSource(2), 0u);
-}
-
-TEST(PairBlocks, FirstSourceIsTheEarliestBlockReachingIn) {
-    // Blocks [0, 512), [512, 1024), [1024, 1536): only block 1 reaches into block 2.
-    const std::size_t n = 1536;
-    std::vector<std::uint32_t> row_start(n + 1, 0);
-    const std::vector<std::uint32_t> neighbor{1, 1030};
-    for (std::size_t k = 1; k <= n; ++k) {
-        row_start[k] = k <= 600 ? 1 : 2; // row 0: {1}; row 600: {1030}
-    }
-    PairBlocks blocks;
-    blocks.build(row_start, neighbor, 0);
-    ASSERT_EQ(blocks.count(), 3u);
-    EXPECT_EQ(blocks.firstSource(0), 0u);
-    EXPECT_EQ(blocks.firstSource(1), 1u); // none reaches in: itself
-    EXPECT_EQ(blocks.firstSource(2), 1u);
 }
 
 } // namespace

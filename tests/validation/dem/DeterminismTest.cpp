@@ -47,7 +47,6 @@ struct State {
     std::size_t wall_contacts = 0;
     std::size_t cross_slots = 0; ///< at the end (PairBlocks)
     std::size_t entries = 0;     ///< list entries at the end
-    std::size_t deferred_blocks = 0; ///< finished after the contact pass's barrier, last step
 };
 
 struct FallOptions {
@@ -90,7 +89,6 @@ State fall(const FallOptions& o) {
     state.builds = solver.neighbors().builds();
     state.cross_slots = solver.neighbors().blocks().slots();
     state.entries = solver.neighbors().pairEntries();
-    state.deferred_blocks = solver.deferredBlocks();
     return state;
 }
 
@@ -122,7 +120,8 @@ TEST(Determinism, OneAndTwoThreadsGiveBitwiseIdenticalState) {
 
 TEST(Determinism, OneAndTwoThreadsAgreeBitwiseWhenManyEntriesCrossBlocks) {
     // Blocks of 16 spheres: 40 % of the pairs join two blocks, so their forces travel through the
-    // cross slots, and the two threads' blocks meet in many spheres' sums.
+    // cross slots, and the two threads' blocks meet in many spheres' sums. One thread finishes
+    // each block right after its pairs, two after a barrier: the same sums either way.
     FallOptions o;
     o.block_size = 16;
     const State one = fall(o);
@@ -130,10 +129,6 @@ TEST(Determinism, OneAndTwoThreadsAgreeBitwiseWhenManyEntriesCrossBlocks) {
     const State two = fall(o);
     EXPECT_GT(4 * one.cross_slots, one.entries);
     EXPECT_GT(one.cross_slots, 30u);
-    // One thread finishes every block right after its pairs; two leave the blocks at the seam
-    // of their shares for after the barrier.
-    EXPECT_EQ(one.deferred_blocks, 0u);
-    EXPECT_GT(two.deferred_blocks, 0u);
     expectSameState(one, two);
 }
 
