@@ -145,13 +145,33 @@ void DemSolver::step() {
     const std::size_t n = m_particles.localCount();
     auto& x = m_particles.position;
     const auto& v = m_particles.velocity;
-    // Half kick, drift and the fastest particle's step, in one pass.
+    // Half kick, drift and the fastest particle's step, in one pass. Each thread takes the
+    // particles of its share of the last contact pass, which its cache holds (the list is the
+    // same until the rebuild below); shares from an older list fall back to equal parts.
+    const PairBlocks& blocks = m_neighbors.blocks();
+    const bool shares_fit = !m_share_start.empty() && m_share_start.back() == blocks.count() &&
+                            blocks.firstParticle(blocks.count()) == n;
+    const std::size_t shares = shares_fit ? m_share_start.size() - 1 : 0;
     double max_speed2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : max_speed2) if (m_parallel)
-    for (std::size_t i = 0; i < n; ++i) {
-        kickOne(i, half_dt);
-        x[i] += v[i] * dt;
-        max_speed2 = std::max(max_speed2, norm2(v[i]));
+#pragma omp parallel reduction(max : max_speed2) if (m_parallel)
+    {
+        const auto team = static_cast<std::size_t>(omp_get_num_threads());
+        const auto t = static_cast<std::size_t>(omp_get_thread_num());
+        const auto drift = [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i) {
+                kickOne(i, half_dt);
+                x[i] += v[i] * dt;
+                max_speed2 = std::max(max_speed2, norm2(v[i]));
+            }
+        };
+        if (shares > 0) {
+            for (std::size_t share = t; share < shares; share += team) {
+                drift(blocks.firstParticle(m_share_start[share]),
+                      blocks.firstParticle(m_share_start[share + 1]));
+            }
+        } else {
+            drift(n * t / team, n * (t + 1) / team);
+        }
     }
     m_walls.move(dt);
     m_time += dt;
