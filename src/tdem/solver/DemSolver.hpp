@@ -30,9 +30,9 @@ struct DemSettings {
     /// Largest skin [m] a list build may take while spheres move fast; 0: the smallest radius
     /// when `skin` is 0 too, else `skin` (a skin that was chosen is kept). Each build takes
     /// clamp(2 v_max dt kListSteps, skin, max_skin), v_max the fastest sphere's speed, so a list
-    /// lasts ~kListSteps steps where it can: a sphere falling at 5 m/s would otherwise force a
-    /// rebuild (~20 steps' worth of the contact pass) every step at the dense-bed skin. Settled
-    /// beds keep `skin`.
+    /// lasts ~kListSteps steps where it can: one sphere falling at 2 m/s would otherwise force a
+    /// rebuild (~16 steps' worth of the contact pass) every ~20 steps at the dense-bed skin.
+    /// Settled beds keep `skin`.
     double max_skin = 0.0;
     /// Loops over fewer particles than this run on one thread: a few hundred spheres are faster
     /// serial than through OpenMP's fork and join (several per step). Results do not depend on it.
@@ -77,7 +77,10 @@ double rayleighTime(const Particles& particles, std::span<const Material> materi
 class DemSolver {
 public:
     /// Steps a list should last at least, where max_skin allows (see DemSettings::max_skin).
-    static constexpr double kListSteps = 20.0;
+    /// The paper case's settle (7500 spheres poured from 0.33 m, 2 threads): 195 s with 20,
+    /// 176 s with 60, 150 s with 150, 163 s with 400, 179 s with 1000 (longer lists against
+    /// fewer rebuilds).
+    static constexpr double kListSteps = 150.0;
 
     DemSolver(Particles& particles, Walls& walls, std::vector<Material> materials,
               DemSettings settings);
