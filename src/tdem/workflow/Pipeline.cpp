@@ -4,8 +4,8 @@
 #include "tdem/analysis/ContactStatistics.hpp"
 #include "tdem/core/Error.hpp"
 #include "tdem/io/AtomicFile.hpp"
-#include "tdem/io/Checkpoint.hpp"
 #include "tdem/io/CaseFile.hpp"
+#include "tdem/io/Checkpoint.hpp"
 #include "tdem/io/Csv.hpp"
 #include "tdem/io/Json.hpp"
 #include "tdem/io/ParticleFile.hpp"
@@ -19,14 +19,13 @@
 #include "tdem/workflow/Insertion.hpp"
 #include "tdem/workflow/Settle.hpp"
 
-#include <fmt/core.h>
-#include <omp.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <numbers>
 #include <cstdlib>
+#include <fmt/core.h>
+#include <numbers>
+#include <omp.h>
 #include <optional>
 
 namespace tdem {
@@ -58,8 +57,8 @@ Bed makeBed(const CaseConfig& config) {
         bed.particles = readParticleFile(*config.particles.file).particles;
     } else {
         const ParticlesConfig& p = config.particles;
-        const double height = insertionHeight(p.count, p.radius, container.radius,
-                                              p.insertion_solid_fraction);
+        const double height =
+            insertionHeight(p.count, p.radius, container.radius, p.insertion_solid_fraction);
         if (container.type == ContainerType::Cylinder && height > container.height) {
             throw Error({config.source.string(), 0, "container.height"},
                         fmt::format("{} spheres at insertion solid fraction {} need a {:.4g} m "
@@ -71,8 +70,8 @@ Bed makeBed(const CaseConfig& config) {
                             p.seed, 0, config.heat ? config.heat->initial_temperature : 0.0);
     }
     if (container.type == ContainerType::Cylinder) {
-        bed.walls = cylinderContainer(container.radius, container.plate_z.value_or(container.height),
-                                      1);
+        bed.walls =
+            cylinderContainer(container.radius, container.plate_z.value_or(container.height), 1);
     }
     return bed;
 }
@@ -89,8 +88,21 @@ DemSolver makeSolver(const CaseConfig& config, Bed& bed) {
     return DemSolver(bed.particles, bed.walls, bed.materials, settings);
 }
 
-std::uint64_t stepsFor(double duration, double dt) {
-    return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(duration / dt)));
+/// Mechanical steps in `duration` (at least one). More than any run could take (10^11: weeks
+/// even for a small bed) means the step is far too small, a radius or modulus far off (dt
+/// scales with the smallest radius): an error naming `key`, before a run that would never end.
+std::uint64_t stepsFor(double duration, double dt, const CaseConfig& config, std::string_view key) {
+    constexpr double kMostSteps = 1e11;
+    const double steps = duration / dt;
+    if (!(steps <= kMostSteps)) {
+        throw Error({config.source.string(), 0, std::string(key)},
+                    fmt::format("{:.4g} s is {:.3g} mechanical steps of dt = {:.3g} s, more than "
+                                "any run can take ({:.0e}); dt comes from the smallest radius "
+                                "and the material: check the radii (particles.radius or the "
+                                "bed file) and material.youngs_modulus",
+                                duration, steps, dt, kMostSteps));
+    }
+    return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(steps)));
 }
 
 double plateHeight(const Walls& walls) {
@@ -165,8 +177,9 @@ private:
     std::optional<VtkSeries> m_vtk;
 };
 
-std::string pressureLabel(double pascal) { return fmt::format("p{:g}", pascal / 1e5); }
-
+std::string pressureLabel(double pascal) {
+    return fmt::format("p{:g}", pascal / 1e5);
+}
 
 } // namespace
 
@@ -198,12 +211,19 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
 
     Bed bed = makeBed(config);
     DemSolver solver = makeSolver(config, bed);
+    // A stage that could never end is refused before anything is written.
+    if (config.settle) {
+        stepsFor(config.settle->max_time, solver.dt(), config, "settle.max_time");
+    }
+    if (config.simulate) {
+        stepsFor(config.simulate->duration, solver.dt(), config, "simulate.duration");
+    }
     const std::string case_toml = toToml(config);
     const fs::path checkpoints = out / "checkpoints";
     std::optional<CheckpointHeader> resumed;
     if (options.resume) {
-        const auto file = newestValidCheckpoint(
-            checkpoints, [](const fs::path& skipped, const std::string& why) {
+        const auto file =
+            newestValidCheckpoint(checkpoints, [](const fs::path& skipped, const std::string& why) {
                 fmt::print(stderr, "tdem: skipping checkpoint {}: {}\n", skipped.string(), why);
             });
         if (!file) {
@@ -292,17 +312,17 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
         StageOutput output(out / "settle", config.output.vtk);
         std::optional<SettleStart> from;
         if (plan("settle") == Plan::Continue) {
-            from = SettleStart{resumed->progressValue("start_time").value_or(0.0),
-                               static_cast<std::uint64_t>(
-                                   resumed->progressValue("start_step").value_or(0.0))};
+            from = SettleStart{
+                resumed->progressValue("start_time").value_or(0.0),
+                static_cast<std::uint64_t>(resumed->progressValue("start_step").value_or(0.0))};
         }
         const double dt = solver.dt();
-        const SettleSettings settings{config.settle->max_time,
-                                      config.settle->kinetic_energy_per_particle,
-                                      config.settle->min_time,
-                                      stepsFor(config.settle->check_interval, dt)};
+        const SettleSettings settings{
+            config.settle->max_time, config.settle->kinetic_energy_per_particle,
+            config.settle->min_time,
+            stepsFor(config.settle->check_interval, dt, config, "settle.check_interval")};
         const std::uint64_t frame_every =
-            stepsFor(config.output.vtk_interval, dt);
+            stepsFor(config.output.vtk_interval, dt, config, "output.vtk_interval");
         std::uint64_t last_frame = 0;
         const SettleResult result = settle(
             solver, settings, progress,
@@ -331,7 +351,8 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
     if (config.simulate && plan("simulate") != Plan::Skip) {
         const auto start = Clock::now();
         StageOutput output(out / "simulate", config.output.vtk);
-        const std::uint64_t steps = stepsFor(config.simulate->duration, solver.dt());
+        const std::uint64_t steps =
+            stepsFor(config.simulate->duration, solver.dt(), config, "simulate.duration");
         const std::uint64_t chunk = std::max<std::uint64_t>(1, steps / 100);
         const std::uint64_t first_step =
             plan("simulate") == Plan::Continue
@@ -374,8 +395,8 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
             const std::string label = pressureLabel(config.compress->target_pressures[k]);
             const auto plate_z = resumed->progressValue(fmt::format("plate_z_{}", k));
             if (!plate_z) {
-                throw Error(fmt::format("--resume: the checkpoint has no plate height for bed {}",
-                                        label));
+                throw Error(
+                    fmt::format("--resume: the checkpoint has no plate height for bed {}", label));
             }
             saved_beds.push_back(
                 {label, readParticleFile(out / "compress" / label / "state.csv").particles,
@@ -410,8 +431,8 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
 
     const bool heat_after = config.compress && config.heat && !config.heat->coupled;
     if (heat_after && plan("compress") == Plan::Skip) {
-        load_saved_beds(static_cast<std::size_t>(
-            resumed->progressValue("targets_reached").value_or(0.0)));
+        load_saved_beds(
+            static_cast<std::size_t>(resumed->progressValue("targets_reached").value_or(0.0)));
     }
     if (config.compress && plan("compress") != Plan::Skip) {
         const auto start = Clock::now();
@@ -423,7 +444,8 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
         settings.relax_time = c.stop_at_targets ? c.relax_time : 0.0;
         settings.container_radius = config.container.radius;
         settings.start_gap = c.start_gap;
-        settings.record_interval = stepsFor(c.record_interval, solver.dt());
+        settings.record_interval =
+            stepsFor(c.record_interval, solver.dt(), config, "compress.record_interval");
         std::optional<CompressResult> so_far;
         if (plan("compress") == Plan::Continue) {
             // The stage as the checkpoint left it: its beds, and the plate curve up to its time.
@@ -432,16 +454,17 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
             state.first_contact_plate_z =
                 resumed->progressValue("first_contact_plate_z").value_or(0.0);
             state.start_time = resumed->progressValue("start_time").value_or(solver.time());
-            const auto reached = static_cast<std::size_t>(
-                resumed->progressValue("targets_reached").value_or(0.0));
+            const auto reached =
+                static_cast<std::size_t>(resumed->progressValue("targets_reached").value_or(0.0));
             for (std::size_t k = 0; k < reached; ++k) {
                 const auto value = [&](const char* name) {
                     return resumed->progressValue(fmt::format("{}_{}", name, k)).value_or(NAN);
                 };
-                state.targets.push_back({k, c.target_pressures[k],
-                                         {value("time"), value("plate_z"), value("force"),
-                                          value("pressure")},
-                                         value("height_decrease")});
+                state.targets.push_back(
+                    {k,
+                     c.target_pressures[k],
+                     {value("time"), value("plate_z"), value("force"), value("pressure")},
+                     value("height_decrease")});
             }
             const CsvTable curve = readCsvTable(output.dir() / "plate.csv");
             for (std::size_t r = 0; r < curve.rows() && curve.at(r, 0) <= solver.time(); ++r) {
@@ -488,8 +511,8 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
         // The beds' summaries from their files, so a resumed stage lists them as a whole one.
         Json beds = Json::array();
         for (const TargetReached& t : result.targets) {
-            beds.push(readJsonFile(output.dir() / pressureLabel(t.target_pressure) /
-                                   "summary.json"));
+            beds.push(
+                readJsonFile(output.dir() / pressureLabel(t.target_pressure) / "summary.json"));
         }
         Json summary = Json::object();
         summary["first_contact_plate_z"] = result.first_contact_plate_z;
@@ -516,7 +539,8 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
                 // No plate was placed: it rests on the highest sphere.
                 plate_z = 0.0;
                 for (std::size_t i = 0; i < bed.particles.localCount(); ++i) {
-                    plate_z = std::max(plate_z, bed.particles.position[i].z + bed.particles.radius[i]);
+                    plate_z =
+                        std::max(plate_z, bed.particles.position[i].z + bed.particles.radius[i]);
                 }
             }
             saved_beds.push_back({"", bed.particles, plate_z});
@@ -576,7 +600,8 @@ std::string describeCase(const CaseConfig& config) {
         const Particles p = readParticleFile(*config.particles.file).particles;
         count = p.size();
         radius = *std::min_element(p.radius.begin(), p.radius.end());
-        line("particle file", fmt::format("{} ({} spheres)", config.particles.file->string(), count));
+        line("particle file",
+             fmt::format("{} ({} spheres)", config.particles.file->string(), count));
     }
     const double t_r = rayleighTime(m, radius);
     const double dt = mechanicalTimeStep(config.simulation, m, radius);
@@ -596,15 +621,18 @@ std::string describeCase(const CaseConfig& config) {
         }
     }
     if (config.settle) {
-        line("settle steps (at most)", fmt::format("{}", stepsFor(config.settle->max_time, dt)));
+        line("settle steps (at most)",
+             fmt::format("{}", stepsFor(config.settle->max_time, dt, config, "settle.max_time")));
     }
     if (config.simulate) {
-        line("simulate steps", fmt::format("{}", stepsFor(config.simulate->duration, dt)));
+        line("simulate steps", fmt::format("{}", stepsFor(config.simulate->duration, dt, config,
+                                                          "simulate.duration")));
     }
     if (config.compress) {
         // The plate travels about the height decrease, a few percent of the bed for these loads.
         line("compress steps per mm of plate travel",
-             fmt::format("{}", stepsFor(1e-3 / config.compress->plate_speed, dt)));
+             fmt::format("{}", stepsFor(1e-3 / config.compress->plate_speed, dt, config,
+                                        "compress.plate_speed")));
     }
     return text;
 }
