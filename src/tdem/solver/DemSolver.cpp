@@ -10,6 +10,7 @@
 #include <limits>
 #include <omp.h>
 #include <string>
+#include <variant>
 
 namespace tdem {
 
@@ -491,38 +492,45 @@ void DemSolver::finishRange(std::size_t first_block, std::size_t end_block, bool
                 kHeat ? m_conduction->walls()[w] : WallThermalCondition::adiabatic();
             Vec3 block_force;
             double block_heat = 0.0;
-            for (auto it = first; it != last; ++it) {
-                const auto k = static_cast<std::size_t>(it - entries.particle.begin());
-                const std::uint32_t i = *it;
-                const double ri = radius[i];
-                const WallContactGeometry g = wall.contact(p.position[i], ri);
-                if (g.overlap <= 0.0) {
-                    entries.history[k] = TangentialHistory{};
-                    continue;
-                }
-                const ContactKinematics kin{g.normal, g.overlap,
-                                            contactVelocity(p.velocity[i], g.contact_velocity,
-                                                            p.angular_velocity[i], Vec3{}, ri, 0.0,
-                                                            g.normal),
-                                            ri, p.massOf(i)};
-                const ContactForce c = hertzMindlin(m_table.constants(p.material[i], wall.material),
-                                                    kin, std::sqrt(ri), dt, entries.history[k]);
-                force_out[i] += c.force;
-                torque_out[i] -= cross(g.normal, c.tangential) * ri;
-                block_force += c.force;
-                if constexpr (kHeat) {
-                    if (condition.isothermal) {
-                        // A wall is a body of infinite radius: R* = R_i.
-                        const double k_wall =
-                            m_conduction->wallCoefficient(p.material[i]) *
-                            std::sqrt(m_conduction->radiusFactor() * ri * g.overlap);
-                        const double flow = k_wall * (condition.temperature - temperature[i]);
-                        conductance_out[i] += static_cast<float>(k_wall);
-                        heat_out[i] += flow;
-                        block_heat += flow;
+            // The shape's contact geometry, dispatched once per wall and block.
+            std::visit(
+                [&](const auto& shape) {
+                    for (auto it = first; it != last; ++it) {
+                        const auto k = static_cast<std::size_t>(it - entries.particle.begin());
+                        const std::uint32_t i = *it;
+                        const double ri = radius[i];
+                        const WallContactGeometry g = wallContact(shape, p.position[i], ri);
+                        if (g.overlap <= 0.0) {
+                            entries.history[k] = TangentialHistory{};
+                            continue;
+                        }
+                        const ContactKinematics kin{
+                            g.normal, g.overlap,
+                            contactVelocity(p.velocity[i], g.contact_velocity,
+                                            p.angular_velocity[i], Vec3{}, ri, 0.0, g.normal),
+                            ri, p.massOf(i)};
+                        const ContactForce c =
+                            hertzMindlin(m_table.constants(p.material[i], wall.material), kin,
+                                         std::sqrt(ri), dt, entries.history[k]);
+                        force_out[i] += c.force;
+                        torque_out[i] -= cross(g.normal, c.tangential) * ri;
+                        block_force += c.force;
+                        if constexpr (kHeat) {
+                            if (condition.isothermal) {
+                                // A wall is a body of infinite radius: R* = R_i.
+                                const double k_wall =
+                                    m_conduction->wallCoefficient(p.material[i]) *
+                                    std::sqrt(m_conduction->radiusFactor() * ri * g.overlap);
+                                const double flow =
+                                    k_wall * (condition.temperature - temperature[i]);
+                                conductance_out[i] += static_cast<float>(k_wall);
+                                heat_out[i] += flow;
+                                block_heat += flow;
+                            }
+                        }
                     }
-                }
-            }
+                },
+                wall.shape);
             m_block_wall_force[b * wall_count + w] = block_force;
             if constexpr (kHeat) {
                 m_block_wall_heat[b * wall_count + w] = block_heat;
