@@ -51,7 +51,9 @@ int main(int argc, char** argv) {
     tdem::BenchmarkOptions bench_options;
     CLI::App* bench = app.add_subcommand(
         "bench", "DEM steps per second on the paper's dense bed, per size and thread count");
-    bench->add_option("--particles", bench_options.particles, "bed sizes (default 7500)")
+    bench->add_option("--particles", bench_options.particles,
+                      "bed sizes, e.g. 7500,100000 (default 7500)")
+        ->delimiter(',')
         ->check(CLI::PositiveNumber);
     bench->add_option("--threads", bench_options.threads, "e.g. 1,2 (default: 1 and all)")
         ->delimiter(',')
