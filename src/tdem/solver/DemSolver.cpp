@@ -387,7 +387,9 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
         // The sums in entry order, row by row: i's in registers, j's straight into the block's
         // particles. An entry whose j is in a later block goes to the next slot instead (every
         // entry is written there, only cross entries advance it; the block's spare slot takes
-        // the last write) and its j-side sums to the sink: selects, not branches.
+        // the last write) and its j-side sums to the sink. GCC makes the sink choice two
+        // branches, which predict well (most j are inside): selects forced with an address mask
+        // ran 5 % slower.
         for (std::uint32_t r = first_row, c = 0; c < count; ++r) {
             const std::uint32_t row_end = std::min(row_start[r + 1] - e0, count);
             Vec3 force_i;
