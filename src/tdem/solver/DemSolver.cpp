@@ -237,25 +237,26 @@ void DemSolver::forcePass(bool kick, bool heat) {
         const auto team = static_cast<std::size_t>(omp_get_num_threads());
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
         double& heat_ratio = m_thread_heat_ratio[t];
-        const auto finish = [&](std::size_t b) {
-            heat ? finishRange<true>(b, b + 1, kick, heat_ratio)
-                 : finishRange<false>(b, b + 1, kick, heat_ratio);
-        };
-        for (std::size_t share = t; share < threads; share += team) {
-            for (std::size_t b = m_share_start[share]; b < m_share_start[share + 1]; ++b) {
-                heat ? pairBlock<true>(b) : pairBlock<false>(b);
-                if (finish_early) {
-                    finish(b);
-                }
-            }
-        }
-        if (!finish_early) {
-#pragma omp barrier
+        // This thread's blocks, share by share.
+        const auto for_my_blocks = [&](const auto& visit) {
             for (std::size_t share = t; share < threads; share += team) {
                 for (std::size_t b = m_share_start[share]; b < m_share_start[share + 1]; ++b) {
-                    finish(b);
+                    visit(b);
                 }
             }
+        };
+        const auto finish = [&](std::size_t b) {
+            heat ? finishBlock<true>(b, kick, heat_ratio) : finishBlock<false>(b, kick, heat_ratio);
+        };
+        for_my_blocks([&](std::size_t b) {
+            heat ? pairBlock<true>(b) : pairBlock<false>(b);
+            if (finish_early) {
+                finish(b);
+            }
+        });
+        if (!finish_early) {
+#pragma omp barrier
+            for_my_blocks(finish);
         }
         if (heat) {
             // Neighbours' temperatures were read above: update only when all threads are done.
@@ -265,12 +266,11 @@ void DemSolver::forcePass(bool kick, bool heat) {
             if (ratio <= 1.0) {
                 double* __restrict temperature = p.temperature.data();
                 const double* __restrict heat_flow = p.heat_flow.data();
-                for (std::size_t share = t; share < threads; share += team) {
-                    const std::size_t end = blocks.firstParticle(m_share_start[share + 1]);
-                    for (std::size_t i = blocks.firstParticle(m_share_start[share]); i < end; ++i) {
+                for_my_blocks([&](std::size_t b) {
+                    for (std::size_t i = blocks.firstParticle(b); i < blocks.endParticle(b); ++i) {
                         temperature[i] += heat_dt * heat_flow[i] / p.heatCapacityOf(i);
                     }
-                }
+                });
             }
         }
     }
@@ -315,7 +315,7 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
     const std::uint32_t* __restrict neighbor = list.neighbor.data();
     const double* __restrict temperature = p.temperature.data();
     Vec3* __restrict force_sum = p.force.data();
-    Vec3* __restrict axis_sum = p.torque.data(); // sum of n x F_t until finishRange
+    Vec3* __restrict axis_sum = p.torque.data(); // sum of n x F_t until finishBlock
     double* __restrict heat_sum = p.heat_flow.data();
     float* __restrict conductance_sum = m_conductance_sum.data();
     Vec3* __restrict cross_force = m_cross_force.data();
@@ -432,8 +432,7 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
 }
 
 template <bool kHeat>
-void DemSolver::finishRange(std::size_t first_block, std::size_t end_block, bool kick,
-                            double& heat_ratio) noexcept {
+void DemSolver::finishBlock(std::size_t b, bool kick, double& heat_ratio) noexcept {
     Particles& p = m_particles;
     NeighborList& list = m_neighbors;
     const PairBlocks& blocks = list.blocks();
@@ -446,7 +445,7 @@ void DemSolver::finishRange(std::size_t first_block, std::size_t end_block, bool
     double* __restrict heat_out = p.heat_flow.data();
     float* __restrict conductance_out = m_conductance_sum.data();
 
-    // The cross entries aimed at these blocks, in slot order (j is the entry's second particle).
+    // The cross entries aimed at the block, in slot order (j is the entry's second particle).
     // n x F_t = n x F (n x n = 0), n from the positions: the torque axis costs a square root
     // here instead of 24 bytes per slot.
     const std::uint32_t* __restrict incoming = blocks.incomingSlots().data();
@@ -455,8 +454,7 @@ void DemSolver::finishRange(std::size_t first_block, std::size_t end_block, bool
     const Vec3* __restrict cross_force = m_cross_force.data();
     const std::uint32_t* __restrict cross_source = m_cross_source.data();
     const double* __restrict cross_conductance = m_cross_conductance.data();
-    for (std::uint32_t k = blocks.incomingBegin(first_block); k < blocks.incomingBegin(end_block);
-         ++k) {
+    for (std::uint32_t k = blocks.incomingBegin(b); k < blocks.incomingBegin(b + 1); ++k) {
         const std::uint32_t s = incoming[k];
         const std::uint32_t i = cross_source[s];
         const std::uint32_t j = target[s];
@@ -469,8 +467,8 @@ void DemSolver::finishRange(std::size_t first_block, std::size_t end_block, bool
             conductance_out[j] += static_cast<float>(cross_conductance[s]);
         }
     }
-    const std::size_t begin = blocks.firstParticle(first_block);
-    const std::size_t end = blocks.firstParticle(end_block);
+    const std::size_t begin = blocks.firstParticle(b);
+    const std::size_t end = blocks.endParticle(b);
     for (std::size_t i = begin; i < end; ++i) {
         torque_out[i] = torque_out[i] * (-radius[i]);
         if constexpr (kHeat) {
@@ -478,65 +476,60 @@ void DemSolver::finishRange(std::size_t first_block, std::size_t end_block, bool
         }
     }
 
-    // Then the walls, in wall order, block by block. Each wall's entries are ascending by
-    // particle, so a block's particles are one run of them.
+    // Then the walls, in wall order. Each wall's entries are ascending by particle, so the
+    // block's particles are one run of them.
     const std::size_t wall_count = m_walls.size();
-    for (std::size_t b = first_block; b < end_block; ++b) {
-        const auto block_begin = static_cast<std::uint32_t>(blocks.firstParticle(b));
-        const auto block_end = static_cast<std::uint32_t>(blocks.endParticle(b));
-        for (std::size_t w = 0; w < wall_count; ++w) {
-            const Wall& wall = m_walls.walls[w];
-            NeighborList::WallEntries& entries = list.walls[w];
-            const auto first =
-                std::lower_bound(entries.particle.begin(), entries.particle.end(), block_begin);
-            const auto last = std::lower_bound(first, entries.particle.end(), block_end);
-            const WallThermalCondition condition =
-                kHeat ? m_conduction->walls()[w] : WallThermalCondition::adiabatic();
-            Vec3 block_force;
-            double block_heat = 0.0;
-            // The shape's contact geometry, dispatched once per wall and block.
-            std::visit(
-                [&](const auto& shape) {
-                    for (auto it = first; it != last; ++it) {
-                        const auto k = static_cast<std::size_t>(it - entries.particle.begin());
-                        const std::uint32_t i = *it;
-                        const double ri = radius[i];
-                        const WallContactGeometry g = wallContact(shape, p.position[i], ri);
-                        if (g.overlap <= 0.0) {
-                            entries.history[k] = TangentialHistory{};
-                            continue;
-                        }
-                        const ContactKinematics kin{
-                            g.normal, g.overlap,
-                            contactVelocity(p.velocity[i], g.contact_velocity,
-                                            p.angular_velocity[i], Vec3{}, ri, 0.0, g.normal),
-                            ri, p.massOf(i)};
-                        const ContactForce c =
-                            hertzMindlin(m_table.constants(p.material[i], wall.material), kin,
-                                         std::sqrt(ri), dt, entries.history[k]);
-                        force_out[i] += c.force;
-                        torque_out[i] -= cross(g.normal, c.tangential) * ri;
-                        block_force += c.force;
-                        if constexpr (kHeat) {
-                            if (condition.isothermal) {
-                                // A wall is a body of infinite radius: R* = R_i.
-                                const double k_wall =
-                                    m_conduction->wallCoefficient(p.material[i]) *
-                                    std::sqrt(m_conduction->radiusFactor() * ri * g.overlap);
-                                const double flow =
-                                    k_wall * (condition.temperature - temperature[i]);
-                                conductance_out[i] += static_cast<float>(k_wall);
-                                heat_out[i] += flow;
-                                block_heat += flow;
-                            }
+    for (std::size_t w = 0; w < wall_count; ++w) {
+        const Wall& wall = m_walls.walls[w];
+        NeighborList::WallEntries& entries = list.walls[w];
+        const auto first =
+            std::lower_bound(entries.particle.begin(), entries.particle.end(), begin);
+        const auto last = std::lower_bound(first, entries.particle.end(), end);
+        const WallThermalCondition condition =
+            kHeat ? m_conduction->walls()[w] : WallThermalCondition::adiabatic();
+        Vec3 block_force;
+        double block_heat = 0.0;
+        // The shape's contact geometry, dispatched once per wall and block.
+        std::visit(
+            [&](const auto& shape) {
+                for (auto it = first; it != last; ++it) {
+                    const auto k = static_cast<std::size_t>(it - entries.particle.begin());
+                    const std::uint32_t i = *it;
+                    const double ri = radius[i];
+                    const WallContactGeometry g = wallContact(shape, p.position[i], ri);
+                    if (g.overlap <= 0.0) {
+                        entries.history[k] = TangentialHistory{};
+                        continue;
+                    }
+                    const ContactKinematics kin{g.normal, g.overlap,
+                                                contactVelocity(p.velocity[i], g.contact_velocity,
+                                                                p.angular_velocity[i], Vec3{}, ri,
+                                                                0.0, g.normal),
+                                                ri, p.massOf(i)};
+                    const ContactForce c =
+                        hertzMindlin(m_table.constants(p.material[i], wall.material), kin,
+                                     std::sqrt(ri), dt, entries.history[k]);
+                    force_out[i] += c.force;
+                    torque_out[i] -= cross(g.normal, c.tangential) * ri;
+                    block_force += c.force;
+                    if constexpr (kHeat) {
+                        if (condition.isothermal) {
+                            // A wall is a body of infinite radius: R* = R_i.
+                            const double k_wall =
+                                m_conduction->wallCoefficient(p.material[i]) *
+                                std::sqrt(m_conduction->radiusFactor() * ri * g.overlap);
+                            const double flow = k_wall * (condition.temperature - temperature[i]);
+                            conductance_out[i] += static_cast<float>(k_wall);
+                            heat_out[i] += flow;
+                            block_heat += flow;
                         }
                     }
-                },
-                wall.shape);
-            m_block_wall_force[b * wall_count + w] = block_force;
-            if constexpr (kHeat) {
-                m_block_wall_heat[b * wall_count + w] = block_heat;
-            }
+                }
+            },
+            wall.shape);
+        m_block_wall_force[b * wall_count + w] = block_force;
+        if constexpr (kHeat) {
+            m_block_wall_heat[b * wall_count + w] = block_heat;
         }
     }
 

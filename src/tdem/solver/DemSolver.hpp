@@ -153,12 +153,11 @@ private:
     /// the cross entries' forces into their slots (PairBlocks), on one thread.
     template <bool kHeat>
     void pairBlock(std::size_t b) noexcept;
-    /// The rest of forcePass() for blocks [first_block, end_block), on one thread, once the pairs
-    /// of every block reaching into them are done (the earlier blocks' on one thread, all on
-    /// several): the cross slots aimed at them, the torques, the walls, the kick.
+    /// The rest of forcePass() for block b, on one thread, once the pairs of every block reaching
+    /// into it are done (the earlier blocks' on one thread, all on several): the cross slots
+    /// aimed at it, the torques, the walls, the kick.
     template <bool kHeat>
-    void finishRange(std::size_t first_block, std::size_t end_block, bool kick,
-                     double& heat_ratio) noexcept;
+    void finishBlock(std::size_t b, bool kick, double& heat_ratio) noexcept;
     /// Throws when the last heat pass's largest dt sum_j k_ij / C_i exceeded 1; books it else.
     void finishHeatStep(double heat_dt, double heat_ratio);
     /// v += dt/2 (F/m + g), w += dt/2 T/I for particle i: the one kick formula. 1/m is
