@@ -17,6 +17,12 @@ void PairBlocks::build(std::span<const std::uint32_t> row_start,
     const std::size_t blocks = (m_particles + m_size - 1) / m_size;
     m_cross_start.assign(blocks + 1, 0);
     m_incoming_start.assign(blocks + 1, 0);
+    m_reach = 0;
+    for (std::uint32_t i = 0; i < m_particles; ++i) {
+        for (std::uint32_t e = row_start[i]; e < row_start[i + 1]; ++e) {
+            m_reach = std::max(m_reach, neighbor[e] - i);
+        }
+    }
     for (std::size_t b = 0; b < blocks; ++b) {
         const std::size_t end = endParticle(b);
         std::uint32_t cross = 0;

@@ -61,11 +61,16 @@ public:
     /// The particle j of each slot's entry (kSpare for a block's spare slot).
     const std::vector<std::uint32_t>& slotTarget() const noexcept { return m_cross_target; }
 
+    /// The largest j - i of any entry: how far past its rows the contact pass reads particles
+    /// (~2500 on the paper's cylinder sorted along the Morton curve, whatever the bed's height).
+    std::uint32_t reach() const noexcept { return m_reach; }
+
     std::size_t memoryBytes() const noexcept;
 
 private:
     std::size_t m_size = 1;
     std::size_t m_particles = 0;
+    std::uint32_t m_reach = 0;
     std::vector<std::uint32_t> m_cross_start;
     std::vector<std::uint32_t> m_cross_target;
     std::vector<std::uint32_t> m_incoming_start;

@@ -94,6 +94,22 @@ std::uint64_t spreadBits(std::uint64_t v) noexcept {
     return v;
 }
 
+/// Hints the cache to load elements [begin, end) of `array` (clamped to its size), one line at
+/// a time.
+template <class T>
+void prefetchRange(const std::vector<T>& array, std::size_t begin, std::size_t end) noexcept {
+    constexpr std::uintptr_t kLine = 64;
+    end = std::min(end, array.size());
+    if (begin >= end) {
+        return;
+    }
+    const auto last = reinterpret_cast<std::uintptr_t>(array.data() + end);
+    for (auto line = reinterpret_cast<std::uintptr_t>(array.data() + begin) & ~(kLine - 1);
+         line < last; line += kLine) {
+        __builtin_prefetch(reinterpret_cast<const void*>(line), 0, 3);
+    }
+}
+
 } // namespace
 
 void DemSolver::sortParticles() {
@@ -219,6 +235,7 @@ void DemSolver::forcePass(bool kick, bool heat) {
     const std::size_t threads = m_parallel ? static_cast<std::size_t>(omp_get_max_threads()) : 1;
     m_thread_heat_ratio.assign(threads, 0.0);
     m_share_start.resize(threads + 1);
+    m_prefetch = n >= kPrefetchFromParticles;
     for (std::size_t t = 0; t <= threads; ++t) {
         m_share_start[t] = firstBlockOfShare(t, threads);
     }
@@ -382,6 +399,20 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
         for (std::uint32_t c = 0, row = first_row; c < count; ++c) {
             row += chunk_row_ends[c];
             chunk_owner[c] = row;
+        }
+        if (m_prefetch) {
+            // The particles the next chunk's rows will be the first to read as neighbours j
+            // (reach() rows on): on a bed larger than the cache the hardware prefetcher, which
+            // follows the row streams, fetches them too late.
+            const std::size_t begin = last_row + blocks.reach();
+            const std::size_t end = begin + (last_row - first_row) + 1;
+            prefetchRange(p.position, begin, end);
+            prefetchRange(p.velocity, begin, end);
+            prefetchRange(p.angular_velocity, begin, end);
+            prefetchRange(p.radius, begin, end);
+            if constexpr (kHeat) {
+                prefetchRange(p.temperature, begin, end);
+            }
         }
         pairForces(arrays, conduction, m_table, dt, e0, count, m_one_material);
         // The sums in entry order, row by row: i's in registers, j's straight into the block's

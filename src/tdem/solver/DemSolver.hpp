@@ -81,6 +81,12 @@ public:
     /// 176 s with 60, 150 s with 150, 163 s with 400, 179 s with 1000 (longer lists against
     /// fewer rebuilds).
     static constexpr double kListSteps = 150.0;
+    /// Beds from this size on prefetch in the contact pass the neighbours its rows will read
+    /// next (PairBlocks::reach() ahead), which the hardware prefetcher, following the row
+    /// streams, brings too late once the bed is larger than the cache. Measured with heat
+    /// (bench/pair.sh): +25 % on 1 thread and +12 % on 2 at 100 000 spheres, no change at 30 000,
+    /// 0-2 % slower at 7500 (all in cache, the hints are pure cost).
+    static constexpr std::size_t kPrefetchFromParticles = 50'000;
 
     DemSolver(Particles& particles, Walls& walls, std::vector<Material> materials,
               DemSettings settings);
@@ -181,6 +187,7 @@ private:
     std::function<void()> m_after_step;
     bool m_parallel = false;
     bool m_one_material = false; ///< every particle of material 0: the vectorised pair loop
+    bool m_prefetch = false;     ///< kPrefetchFromParticles or more
     // Per cross slot (PairBlocks), recomputed every step: the force on i of the slot's entry,
     // and i. Both bodies' torques are -R n x F_t = -R n x F (lever -R_i n on i, +R_j n on j with
     // the force reversed), so j's is recomputed from the positions rather than stored.

@@ -35,6 +35,7 @@ TEST(PairBlocks, CrossEntriesGetSlotsInEntryOrderAndEachBlockItsIncomingSlots) {
 
     ASSERT_EQ(blocks.count(), 3u);
     EXPECT_EQ(blocks.endParticle(2), n);
+    EXPECT_EQ(blocks.reach(), 1050u); // row 0's last entry
     // Each block's range ends with a spare slot.
     constexpr std::uint32_t spare = PairBlocks::kSpare;
     EXPECT_EQ(blocks.slotTarget(),
