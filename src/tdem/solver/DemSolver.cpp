@@ -241,16 +241,31 @@ void DemSolver::forcePass(bool kick, bool heat) {
     }
     // One thread finishes each block (slots, walls, kick) right after its pairs, while its
     // particles are in cache: every block reaching into it comes before it (4-5 % faster at
-    // 100 000 spheres). Several threads finish their shares after a barrier: finishing early
-    // would have to leave out the blocks that another share's pairs still read (4 of the
-    // 7500-sphere bed's 15 blocks on 2 threads), which unbalances the threads, and handing
-    // those to the idle thread moves their particles between the cores' caches: both measured
-    // 5-8 % slower on 2 threads.
+    // 100 000 spheres). Several threads finish after a barrier: finishing early would have to
+    // leave out the blocks that another share's pairs still read (4 of the 7500-sphere bed's 15
+    // blocks on 2 threads), which unbalances the threads (measured 8 % slower on 2 threads).
     const bool finish_early = threads == 1;
+    // Several threads each take their share's blocks in order and then help with the last
+    // blocks of the share with the most left, in both phases: the shares are equal in entries,
+    // but a share's pairs and its finish cost differently (the 7500 bed's first half has more
+    // pairs to do, its second more slots to take in) and this machine's two cores do not run at
+    // the same speed from one minute to the next. Which thread does a block changes nothing in
+    // the result: a block's pairs write only its particles' sums and its slots, its finish only
+    // its particles.
+    if (!finish_early) {
+        if (m_block_ranges.size() != 2 * threads) {
+            m_block_ranges = std::vector<BlockRange>(2 * threads);
+        }
+        for (std::size_t t = 0; t < threads; ++t) {
+            const auto front = static_cast<std::uint32_t>(m_share_start[t]);
+            const auto back = static_cast<std::uint32_t>(m_share_start[t + 1]);
+            m_block_ranges[t].reset(front, back);
+            m_block_ranges[threads + t].reset(front, back);
+        }
+    }
 #pragma omp parallel num_threads(threads) if (m_parallel)
     {
-        // A smaller team than planned (a nested region) takes the shares in turn: a share's
-        // pairs read only its own and later shares' particles.
+        // A smaller team than planned (a nested region) takes the shares in turn.
         const auto team = static_cast<std::size_t>(omp_get_num_threads());
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
         double& heat_ratio = m_thread_heat_ratio[t];
@@ -262,18 +277,45 @@ void DemSolver::forcePass(bool kick, bool heat) {
                 }
             }
         };
+        // This thread's shares from the front, then the others' from the back.
+        const auto share_out = [&](BlockRange* ranges, const auto& visit) {
+            std::uint32_t b = 0;
+            for (std::size_t share = t; share < threads; share += team) {
+                while (ranges[share].takeFront(b)) {
+                    visit(b);
+                }
+            }
+            for (;;) {
+                BlockRange* most = nullptr;
+                std::uint32_t most_left = 0;
+                for (std::size_t share = 0; share < threads; ++share) {
+                    const std::uint32_t left = ranges[share].left();
+                    if (left > most_left) {
+                        most_left = left;
+                        most = &ranges[share];
+                    }
+                }
+                if (most == nullptr) {
+                    break;
+                }
+                if (most->takeBack(b)) {
+                    visit(b);
+                }
+            }
+        };
+        const auto pairs = [&](std::size_t b) { heat ? pairBlock<true>(b) : pairBlock<false>(b); };
         const auto finish = [&](std::size_t b) {
             heat ? finishBlock<true>(b, kick, heat_ratio) : finishBlock<false>(b, kick, heat_ratio);
         };
-        for_my_blocks([&](std::size_t b) {
-            heat ? pairBlock<true>(b) : pairBlock<false>(b);
-            if (finish_early) {
+        if (finish_early) {
+            for_my_blocks([&](std::size_t b) {
+                pairs(b);
                 finish(b);
-            }
-        });
-        if (!finish_early) {
+            });
+        } else {
+            share_out(m_block_ranges.data(), pairs);
 #pragma omp barrier
-            for_my_blocks(finish);
+            share_out(m_block_ranges.data() + threads, finish);
         }
         if (heat) {
             // Neighbours' temperatures were read above: update only when all threads are done.

@@ -6,6 +6,7 @@
 #include "tdem/core/Particles.hpp"
 #include "tdem/geometry/Wall.hpp"
 #include "tdem/neighbor/NeighborList.hpp"
+#include "tdem/solver/BlockRange.hpp"
 #include "tdem/solver/ContactConduction.hpp"
 
 #include <algorithm>
@@ -205,6 +206,8 @@ private:
     std::vector<double> m_wall_heat_flow;
     std::vector<double> m_thread_heat_ratio;
     std::vector<std::size_t> m_share_start; ///< per thread, its share's first block; then the count
+    /// Per thread, the blocks of its share not yet taken: for the pairs, then for the finish.
+    std::vector<BlockRange> m_block_ranges;
 
 public:
     /// Heap bytes of the solver's per-entry arrays and its neighbour list (not the particles),
