@@ -235,7 +235,6 @@ void DemSolver::forcePass(bool kick, bool heat) {
     const std::size_t threads = m_parallel ? static_cast<std::size_t>(omp_get_max_threads()) : 1;
     m_thread_heat_ratio.assign(threads, 0.0);
     m_share_start.resize(threads + 1);
-    m_prefetch = n >= kPrefetchFromParticles;
     for (std::size_t t = 0; t <= threads; ++t) {
         m_share_start[t] = firstBlockOfShare(t, threads);
     }
@@ -413,6 +412,7 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
                       m_conduction->materialCount(), chunk_conductance};
     }
     const double dt = m_settings.dt;
+    const bool prefetch = p.size() >= kPrefetchFromParticles;
     std::uint32_t slot = blocks.firstSlot(b);
     const std::uint32_t entries_end = row_start[end];
     // Where an entry's j-side sums go when j is in a later block (they go to the slot instead).
@@ -442,7 +442,7 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
             row += chunk_row_ends[c];
             chunk_owner[c] = row;
         }
-        if (m_prefetch) {
+        if (prefetch) {
             // The particles the next chunk's rows will be the first to read as neighbours j
             // (reach() rows on): on a bed larger than the cache the hardware prefetcher, which
             // follows the row streams, fetches them too late.

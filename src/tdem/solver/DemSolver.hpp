@@ -188,7 +188,6 @@ private:
     std::function<void()> m_after_step;
     bool m_parallel = false;
     bool m_one_material = false; ///< every particle of material 0: the vectorised pair loop
-    bool m_prefetch = false;     ///< kPrefetchFromParticles or more
     // Per cross slot (PairBlocks), recomputed every step: the force on i of the slot's entry,
     // and i. Both bodies' torques are -R n x F_t = -R n x F (lever -R_i n on i, +R_j n on j with
     // the force reversed), so j's is recomputed from the positions rather than stored.
