@@ -446,14 +446,14 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
             // The particles the next chunk's rows will be the first to read as neighbours j
             // (reach() rows on): on a bed larger than the cache the hardware prefetcher, which
             // follows the row streams, fetches them too late.
-            const std::size_t begin = last_row + blocks.reach();
-            const std::size_t end = begin + (last_row - first_row) + 1;
-            prefetchRange(p.position, begin, end);
-            prefetchRange(p.velocity, begin, end);
-            prefetchRange(p.angular_velocity, begin, end);
-            prefetchRange(p.radius, begin, end);
+            const std::size_t ahead = last_row + blocks.reach();
+            const std::size_t ahead_end = ahead + (last_row - first_row) + 1;
+            prefetchRange(p.position, ahead, ahead_end);
+            prefetchRange(p.velocity, ahead, ahead_end);
+            prefetchRange(p.angular_velocity, ahead, ahead_end);
+            prefetchRange(p.radius, ahead, ahead_end);
             if constexpr (kHeat) {
-                prefetchRange(p.temperature, begin, end);
+                prefetchRange(p.temperature, ahead, ahead_end);
             }
         }
         pairForces(arrays, conduction, m_table, dt, e0, count, m_one_material);
