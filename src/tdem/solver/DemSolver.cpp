@@ -163,8 +163,9 @@ void DemSolver::step() {
     auto& x = m_particles.position;
     const auto& v = m_particles.velocity;
     // Half kick, drift and the fastest particle's step, in one pass. Each thread takes the
-    // particles of its share of the last contact pass, which its cache holds (the list is the
-    // same until the rebuild below); shares from an older list fall back to equal parts.
+    // particles of its share of the last contact pass, which its cache holds (all but the few
+    // blocks another thread helped with; the list is the same until the rebuild below); shares
+    // from an older list fall back to equal parts.
     const PairBlocks& blocks = m_neighbors.blocks();
     const bool shares_fit = !m_share_start.empty() && m_share_start.back() == blocks.count() &&
                             blocks.firstParticle(blocks.count()) == n;
