@@ -59,23 +59,24 @@ inline Vec3 contactVelocity(const Vec3& v_i, const Vec3& v_j, const Vec3& w_i, c
 }
 
 /// Evaluates the contact and advances its history by dt, given the pair's constants and
-/// sqrt(R*) (which the caller often has). Pure apart from `history`. The result equals the
-/// formulas above to round-off.
+/// `contact_root` = sqrt(R* d), d = k.overlap (NaN where d < 0; the result is then garbage to
+/// be selected away). Both stiffnesses are that root times a constant (K_n sqrt(d) and K_t),
+/// and the heat's contact radius is too, so one square root serves all three. Pure apart from
+/// `history`. The result equals the formulas above to round-off.
 ///
 /// Written without branches (both sides of each choice are computed, then one is selected), so
 /// that the DEM's pair loop, which calls this for every list entry, compiles to SIMD code: eight
 /// contacts per AVX-512 instruction. The selected value is the one a branch would compute, so
 /// the numbers are the same as a branching version's, bit for bit.
 inline ContactForce hertzMindlin(const ContactConstants& c, const ContactKinematics& k,
-                                 double sqrt_effective_radius, double dt,
+                                 double contact_root, double dt,
                                  TangentialHistory& history) noexcept {
     const Vec3& n = k.normal;
     const double d = k.overlap;
-    const double sqrt_d = std::sqrt(d);
-    const double kn = c.normal_factor * sqrt_effective_radius;
+    const double kn_sqrt_d = c.normal_factor * contact_root; // K_n sqrt(d) = 2/3 S_n
     const double vn = dot(k.relative_velocity, n);
-    const double damping_root = std::sqrt(k.effective_mass * kn * sqrt_d);
-    const double fn = std::max(0.0, kn * d * sqrt_d - c.damping_ratio * damping_root * vn);
+    const double damping_root = std::sqrt(k.effective_mass * kn_sqrt_d);
+    const double fn = std::max(0.0, kn_sqrt_d * d - c.damping_ratio * damping_root * vn);
 
     // Keep the spring in the current tangent plane with its length (rigid rotation of the
     // contact), scale it down by sqrt(d/d_old) if the contact unloads, then add this step's slip.
@@ -94,7 +95,7 @@ inline ContactForce hertzMindlin(const ContactConstants& c, const ContactKinemat
     const double factor = std::abs(x) < 1e-8 ? 1.0 + 0.5 * x : std::sqrt(scale2);
     Vec3 spring = select(old_length2 > 0.0, projected * factor, old);
     const Vec3 vt = k.relative_velocity - n * vn;
-    const double kt = c.shear_factor * sqrt_effective_radius * sqrt_d;
+    const double kt = c.shear_factor * contact_root;
     spring -= vt * (kt * dt);
 
     const double eta_t = c.tangential_damping * damping_root;
@@ -112,7 +113,8 @@ inline ContactForce hertzMindlin(const ContactConstants& c, const ContactKinemat
 /// Evaluates the contact and advances its history by dt. Pure apart from `history`.
 inline ContactForce hertzMindlin(const ContactParameters& p, const ContactKinematics& k, double dt,
                                  TangentialHistory& history) noexcept {
-    return hertzMindlin(ContactConstants(p), k, std::sqrt(k.effective_radius), dt, history);
+    return hertzMindlin(ContactConstants(p), k, std::sqrt(k.effective_radius * k.overlap), dt,
+                        history);
 }
 
 /// Elastic energy stored in a contact: 2/5 K_n d^(5/2) + |F_s|^2 / (2 K_t) [J]. For energy checks.

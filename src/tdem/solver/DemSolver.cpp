@@ -582,7 +582,7 @@ void DemSolver::finishBlock(std::size_t b, bool kick, double& heat_ratio) noexce
                                                 ri, p.massOf(i)};
                     const ContactForce c =
                         hertzMindlin(m_table.constants(p.material[i], wall.material), kin,
-                                     std::sqrt(ri), dt, entries.history[k]);
+                                     std::sqrt(ri * g.overlap), dt, entries.history[k]);
                     force_out[i] += c.force;
                     torque_out[i] -= cross(g.normal, c.tangential) * ri;
                     block_force += c.force;

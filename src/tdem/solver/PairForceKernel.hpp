@@ -90,20 +90,19 @@ void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
                                   contactVelocity(v[i], v[j], spin[i], spin[j], ri, rj, normal),
                                   r_eff, mi * mj * (distance * reach * q)};
         TangentialHistory h = history[e];
-        const double sqrt_r_eff = std::sqrt(r_eff);
+        const double contact_root = std::sqrt(r_eff * k.overlap); // NaN where apart
         const ContactForce c = hertzMindlin(
-            kOneMaterial ? single : table.constants(type[i], type[j]), k, sqrt_r_eff, dt, h);
+            kOneMaterial ? single : table.constants(type[i], type[j]), k, contact_root, dt, h);
         history[e].spring_force = select(touching, h.spring_force, zero);
         history[e].overlap = touching ? h.overlap : 0.0;
         chunk_force[e] = select(touching, c.force, zero);
         chunk_axis[e] = select(touching, cross(normal, c.tangential), zero);
         if constexpr (kHeat) {
-            // ConductanceGraph's contact radius a = sqrt(factor R* delta), from the square roots
+            // ConductanceGraph's contact radius a = sqrt(factor R* delta), from the square root
             // the force already took (the same to an ulp or two; NaN where apart, not selected).
             const double g =
                 kOneMaterial ? single_coefficient : coefficient[type[i] * materials + type[j]];
-            const double contact_radius =
-                sqrt_radius_factor * sqrt_r_eff * std::sqrt(reach - distance);
+            const double contact_radius = sqrt_radius_factor * contact_root;
             chunk_conductance[e] = touching ? g * contact_radius : 0.0;
         }
     }
