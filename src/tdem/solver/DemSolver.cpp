@@ -94,6 +94,15 @@ std::uint64_t spreadBits(std::uint64_t v) noexcept {
     return v;
 }
 
+/// Hints the cache to fetch element `k` of `array` for writing (an index past the end is
+/// harmless: a prefetch never faults).
+template <class T>
+void prefetchForWrite(const T* array, std::size_t k) noexcept {
+    __builtin_prefetch(reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(array) +
+                                                     k * sizeof(T)),
+                       1, 3);
+}
+
 /// Hints the cache to load elements [begin, end) of `array` (clamped to its size), one line at
 /// a time.
 template <class T>
@@ -380,6 +389,7 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
     Vec3* __restrict cross_force = m_cross_force.data();
     std::uint32_t* __restrict cross_source = m_cross_source.data();
     double* __restrict cross_conductance = m_cross_conductance.data();
+    const TangentialHistory* history = list.history.data();
     for (std::size_t i = first; i < end; ++i) {
         force_sum[i] = Vec3{};
         axis_sum[i] = Vec3{};
@@ -472,6 +482,11 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
             double conductance_i = 0.0;
             const double temperature_i = kHeat ? temperature[r] : 0.0;
             for (; c < row_end; ++c) {
+                if (prefetch) {
+                    // The next chunk's history, one hint per entry: spread out, so the hints
+                    // never wait for the line fill buffers as a burst at the chunk's start did.
+                    prefetchForWrite(history, e0 + c + kChunk);
+                }
                 const std::uint32_t j = neighbor[e0 + c];
                 const bool inside = j < end;
                 const Vec3 f = chunk_force[c];
