@@ -129,7 +129,14 @@ void HeatSolver::checkSizes(const Particles& particles, const ConductanceGraph& 
 
 void HeatSolver::checkStability(const Particles& particles, const ConductanceGraph& graph,
                                 double dt) {
-    const double bound = explicitStableTimeStep(graph, particles);
+    if (m_bound_value_stamp != graph.valueStamp() ||
+        m_bound_structure_stamp != graph.structureStamp() || m_bound_capacity != m_capacity) {
+        m_bound = explicitStableTimeStep(graph, particles);
+        m_bound_value_stamp = graph.valueStamp();
+        m_bound_structure_stamp = graph.structureStamp();
+        m_bound_capacity = m_capacity;
+    }
+    const double bound = m_bound;
     if (dt <= bound) {
         return;
     }
@@ -183,16 +190,15 @@ void HeatSolver::finishStep(Particles& particles, const ConductanceGraph& graph,
     computeHeatFlows(graph, booked_temperature, particles.heat_source, m_link_flux,
                      particles.heat_flow, m_balance.wall_heat_flow);
 
-    // The update reads the old temperatures only through its own element, so it can run in
-    // place even when the booked temperatures are the current ones (explicit).
+    // The update reads the old temperature only through its own element, so it runs in place,
+    // also when the booked temperatures are the current ones (explicit).
     const std::int64_t n = static_cast<std::int64_t>(particles.size());
-    const double* old_temperature = m_old_temperature.data();
     double* temperature = particles.temperature.data();
     const double* heat_flow = particles.heat_flow.data();
     const double* capacity = m_capacity.data();
 #pragma omp parallel for schedule(static) if (n >= thermal_parallel_min_items)
     for (std::int64_t p = 0; p < n; ++p) {
-        temperature[p] = old_temperature[p] + dt * heat_flow[p] / capacity[p];
+        temperature[p] += dt * heat_flow[p] / capacity[p];
     }
 
     for (std::size_t w = 0; w < walls; ++w) {
@@ -212,11 +218,10 @@ void HeatSolver::step(Particles& particles, const ConductanceGraph& graph, doubl
     }
     checkSizes(particles, graph);
     particles.heatCapacities(m_capacity);
-    m_old_temperature.assign(particles.temperature.begin(), particles.temperature.end());
     switch (m_settings.method) {
     case HeatMethod::explicit_euler:
         checkStability(particles, graph, dt);
-        finishStep(particles, graph, dt, m_old_temperature);
+        finishStep(particles, graph, dt, particles.temperature);
         return;
     case HeatMethod::backward_euler:
         solveImplicit(particles, graph, dt, 1.0);

@@ -64,10 +64,15 @@ private:
     HeatSettings m_settings;
     HeatBalance m_balance;
     std::vector<double> m_link_flux;
-    std::vector<double> m_old_temperature;
     std::vector<double> m_capacity; ///< Particles::heatCapacities() of the step
     std::unique_ptr<Implicit> m_implicit;
     std::uint64_t m_warned_value_stamp = 0;
+    // explicitStableTimeStep() of the last check and what it was computed from: on a static bed
+    // neither the conductances (the graph's stamps) nor the capacities change from step to step.
+    double m_bound = 0.0;
+    std::uint64_t m_bound_value_stamp = ~std::uint64_t{0}; // no graph's: none computed yet
+    std::uint64_t m_bound_structure_stamp = 0;
+    std::vector<double> m_bound_capacity;
 };
 
 } // namespace tdem
