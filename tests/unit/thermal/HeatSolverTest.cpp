@@ -73,6 +73,25 @@ TEST(HeatSolver, ExplicitRefusesStepsAboveTheBoundAndSaysWhy) {
     }
 }
 
+TEST(HeatSolver, ExplicitBoundFollowsTheNetworkAndTheCapacities) {
+    // The solver keeps the bound between steps; a stiffer network or a lighter sphere must be
+    // checked again. A larger overlap raises k (k ~ sqrt(delta)); a smaller sphere lowers C.
+    Pair p;
+    HeatSolver solver;
+    const double dt = 0.9 * expectedBound();
+    solver.step(p.particles, p.graph, dt);
+    p.pairs.overlap[0] = 16e-6; // k_pair doubles
+    p.graph.build(p.particles, p.materials, p.pairs, p.wall_contacts, p.conditions, {});
+    EXPECT_THROW(solver.step(p.particles, p.graph, dt), Error);
+    p.pairs.overlap[0] = 4e-6;
+    p.graph.build(p.particles, p.materials, p.pairs, p.wall_contacts, p.conditions, {});
+    solver.step(p.particles, p.graph, dt);
+    // The same network with particle 1 a quarter of the volume (C / 4; its links as before, as
+    // the graph was built): only the capacities tell.
+    p.particles.radius[1] *= std::cbrt(0.25);
+    EXPECT_THROW(solver.step(p.particles, p.graph, dt), Error);
+}
+
 TEST(HeatSolver, WarnOnlyPolicyWarnsOncePerNetworkAndSteps) {
     Pair p;
     HeatSettings settings;
