@@ -389,7 +389,6 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
     Vec3* __restrict cross_force = m_cross_force.data();
     std::uint32_t* __restrict cross_source = m_cross_source.data();
     double* __restrict cross_conductance = m_cross_conductance.data();
-    const TangentialHistory* history = list.history.data();
     for (std::size_t i = first; i < end; ++i) {
         force_sum[i] = Vec3{};
         axis_sum[i] = Vec3{};
@@ -424,6 +423,7 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
     }
     const double dt = m_settings.dt;
     const bool prefetch = p.size() >= kPrefetchFromParticles;
+    const TangentialHistory* history = list.history.data(); // only hinted here
     std::uint32_t slot = blocks.firstSlot(b);
     const std::uint32_t entries_end = row_start[end];
     // Where an entry's j-side sums go when j is in a later block (they go to the slot instead).
