@@ -32,7 +32,7 @@ void PairBlocks::build(std::span<const std::uint32_t> row_start,
                 ++m_incoming_start[neighbor[e] / m_size + 1];
             }
         }
-        m_cross_start[b + 1] = m_cross_start[b] + cross + 1; // + the spare slot
+        m_cross_start[b + 1] = m_cross_start[b] + cross;
     }
     m_cross_target.resize(m_cross_start[blocks]);
     for (std::size_t b = 0; b < blocks; ++b) {
@@ -43,7 +43,6 @@ void PairBlocks::build(std::span<const std::uint32_t> row_start,
                 m_cross_target[s++] = neighbor[e];
             }
         }
-        m_cross_target[s] = kSpare;
     }
     for (std::size_t b = 0; b < blocks; ++b) {
         m_incoming_start[b + 1] += m_incoming_start[b];
@@ -52,9 +51,7 @@ void PairBlocks::build(std::span<const std::uint32_t> row_start,
     m_incoming_slot.resize(m_incoming_start[blocks]);
     std::vector<std::uint32_t> fill(m_incoming_start.begin(), m_incoming_start.end() - 1);
     for (std::uint32_t s = 0; s < m_cross_target.size(); ++s) {
-        if (m_cross_target[s] != kSpare) {
-            m_incoming_slot[fill[m_cross_target[s] / m_size]++] = s;
-        }
+        m_incoming_slot[fill[m_cross_target[s] / m_size]++] = s;
     }
 }
 

@@ -46,19 +46,15 @@ public:
     std::size_t endParticle(std::size_t b) const noexcept {
         return std::min((b + 1) * m_size, m_particles);
     }
-    /// Slots in all: each block's cross entries, and one spare slot at the end of each block's
-    /// range, so that the contact pass may write every entry to the block's next slot and count
-    /// only the cross ones (no branch), without reaching into the next block's slots.
+    /// Slots in all: one per cross entry.
     std::size_t slots() const noexcept { return m_cross_target.size(); }
     /// Block b's first cross slot (its cross entries take the next ones, in entry order).
     std::uint32_t firstSlot(std::size_t b) const noexcept { return m_cross_start[b]; }
-    /// slotTarget() of a spare slot.
-    static constexpr std::uint32_t kSpare = 0xffffffffu;
     /// The slots aimed at block b's particles, ascending: incomingSlots()[incomingBegin(b) ..
     /// incomingBegin(b + 1)).
     std::uint32_t incomingBegin(std::size_t b) const noexcept { return m_incoming_start[b]; }
     const std::vector<std::uint32_t>& incomingSlots() const noexcept { return m_incoming_slot; }
-    /// The particle j of each slot's entry (kSpare for a block's spare slot).
+    /// The particle j of each slot's entry.
     const std::vector<std::uint32_t>& slotTarget() const noexcept { return m_cross_target; }
 
     /// The largest j - i of any entry: how far past its rows the contact pass reads particles

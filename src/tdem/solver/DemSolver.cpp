@@ -426,11 +426,6 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
     const TangentialHistory* history = list.history.data(); // only hinted here
     std::uint32_t slot = blocks.firstSlot(b);
     const std::uint32_t entries_end = row_start[end];
-    // Where an entry's j-side sums go when j is in a later block (they go to the slot instead).
-    Vec3 sink_force;
-    Vec3 sink_axis;
-    double sink_heat = 0.0;
-    float sink_conductance = 0.0f;
     std::uint32_t chunk_row_ends[kChunk];
     // The row of the chunk's first entry (rows may be empty, and a row may span two chunks).
     std::uint32_t first_row = static_cast<std::uint32_t>(first);
@@ -469,11 +464,10 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
         }
         pairForces(arrays, conduction, m_table, dt, e0, count, m_one_material);
         // The sums in entry order, row by row: i's in registers, j's straight into the block's
-        // particles. An entry whose j is in a later block goes to the next slot instead (every
-        // entry is written there, only cross entries advance it; the block's spare slot takes
-        // the last write) and its j-side sums to the sink. GCC makes the sink choice two
-        // branches, which predict well (most j are inside): selects forced with an address mask
-        // ran 5 % slower.
+        // particles, or, when j is in a later block, the entry into the block's next slot. A
+        // branch, although a quarter of the entries cross at 100 000 spheres: writing every
+        // entry to the slot and sending the j-side sums of cross entries to a sink instead
+        // (no branch on the entry) ran 6 % slower there, with fewer registers for the loop.
         for (std::uint32_t r = first_row, c = 0; c < count; ++r) {
             const std::uint32_t row_end = std::min(row_start[r + 1] - e0, count);
             Vec3 force_i;
@@ -488,27 +482,33 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
                     prefetchForWrite(history, e0 + c + kChunk);
                 }
                 const std::uint32_t j = neighbor[e0 + c];
-                const bool inside = j < end;
                 const Vec3 f = chunk_force[c];
                 const Vec3 axis = chunk_axis[c];
                 force_i += f;
                 axis_i += axis;
-                Vec3& force_j = inside ? force_sum[j] : sink_force;
-                Vec3& axis_j = inside ? axis_sum[j] : sink_axis;
-                force_j -= f;
-                axis_j += axis;
-                cross_force[slot] = f;
-                cross_source[slot] = r;
+                double k = 0.0;
+                double flow = 0.0;
                 if constexpr (kHeat) {
-                    const double k = chunk_conductance[c];
-                    const double flow = k * (temperature[j] - temperature_i); // into i
+                    k = chunk_conductance[c];
+                    flow = k * (temperature[j] - temperature_i); // into i
                     heat_i += flow;
                     conductance_i += k;
-                    (inside ? heat_sum[j] : sink_heat) -= flow;
-                    (inside ? conductance_sum[j] : sink_conductance) += static_cast<float>(k);
-                    cross_conductance[slot] = k;
                 }
-                slot += inside ? 0u : 1u;
+                if (j < end) {
+                    force_sum[j] -= f;
+                    axis_sum[j] += axis;
+                    if constexpr (kHeat) {
+                        heat_sum[j] -= flow;
+                        conductance_sum[j] += static_cast<float>(k);
+                    }
+                } else {
+                    cross_force[slot] = f;
+                    cross_source[slot] = r;
+                    if constexpr (kHeat) {
+                        cross_conductance[slot] = k;
+                    }
+                    ++slot;
+                }
             }
             force_sum[r] += force_i;
             axis_sum[r] += axis_i;

@@ -23,7 +23,6 @@ inline void expectBlocksMatch(const NeighborList& list) {
     std::uint32_t reach = 0;
     for (std::size_t b = 0; b < blocks.count(); ++b) {
         ASSERT_EQ(blocks.firstSlot(b), targets.size()) << "block " << b;
-        // A spare slot ends every block's range.
         for (std::size_t i = b * size; i < std::min(n, (b + 1) * size); ++i) {
             for (std::uint32_t e = list.row_start[i]; e < list.row_start[i + 1]; ++e) {
                 const std::uint32_t j = list.neighbor[e];
@@ -34,7 +33,6 @@ inline void expectBlocksMatch(const NeighborList& list) {
                 }
             }
         }
-        targets.push_back(PairBlocks::kSpare);
     }
     ASSERT_EQ(blocks.slotTarget(), targets);
     EXPECT_EQ(blocks.reach(), reach);

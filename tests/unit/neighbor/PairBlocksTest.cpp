@@ -36,13 +36,10 @@ TEST(PairBlocks, CrossEntriesGetSlotsInEntryOrderAndEachBlockItsIncomingSlots) {
     ASSERT_EQ(blocks.count(), 3u);
     EXPECT_EQ(blocks.endParticle(2), n);
     EXPECT_EQ(blocks.reach(), 1050u); // row 0's last entry
-    // Each block's range ends with a spare slot.
-    constexpr std::uint32_t spare = PairBlocks::kSpare;
-    EXPECT_EQ(blocks.slotTarget(),
-              (std::vector<std::uint32_t>{700, 1050, 512, spare, 1024, 1099, spare, spare}));
+    EXPECT_EQ(blocks.slotTarget(), (std::vector<std::uint32_t>{700, 1050, 512, 1024, 1099}));
     EXPECT_EQ(blocks.firstSlot(0), 0u);
-    EXPECT_EQ(blocks.firstSlot(1), 4u);
-    EXPECT_EQ(blocks.firstSlot(2), 7u);
+    EXPECT_EQ(blocks.firstSlot(1), 3u);
+    EXPECT_EQ(blocks.firstSlot(2), 5u);
     EXPECT_EQ(blocks.incomingBegin(0), blocks.incomingBegin(1)); // nothing aims at block 0
     const auto& incoming = blocks.incomingSlots();
     EXPECT_EQ(std::vector<std::uint32_t>(incoming.begin() + blocks.incomingBegin(1),
@@ -50,7 +47,7 @@ TEST(PairBlocks, CrossEntriesGetSlotsInEntryOrderAndEachBlockItsIncomingSlots) {
               (std::vector<std::uint32_t>{0, 2})); // 700 and 512
     EXPECT_EQ(std::vector<std::uint32_t>(incoming.begin() + blocks.incomingBegin(2),
                                          incoming.begin() + blocks.incomingBegin(3)),
-              (std::vector<std::uint32_t>{1, 4, 5})); // 1050, 1024 and 1099
+              (std::vector<std::uint32_t>{1, 3, 4})); // 1050, 1024 and 1099
 }
 
 } // namespace
