@@ -98,9 +98,9 @@ std::uint64_t spreadBits(std::uint64_t v) noexcept {
 /// harmless: a prefetch never faults).
 template <class T>
 void prefetchForWrite(const T* array, std::size_t k) noexcept {
-    __builtin_prefetch(reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(array) +
-                                                     k * sizeof(T)),
-                       1, 3);
+    __builtin_prefetch(
+        reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(array) + k * sizeof(T)), 1,
+        3);
 }
 
 /// Hints the cache to load elements [begin, end) of `array` (clamped to its size), one line at
@@ -312,7 +312,14 @@ void DemSolver::forcePass(bool kick, bool heat) {
                 }
             }
         };
-        const auto pairs = [&](std::size_t b) { heat ? pairBlock<true>(b) : pairBlock<false>(b); };
+        const bool flat = n >= m_settings.flat_scatter_from;
+        const auto pairs = [&](std::size_t b) {
+            if (flat) {
+                heat ? pairBlock<true, true>(b) : pairBlock<false, true>(b);
+            } else {
+                heat ? pairBlock<true, false>(b) : pairBlock<false, false>(b);
+            }
+        };
         const auto finish = [&](std::size_t b) {
             heat ? finishBlock<true>(b, kick, heat_ratio) : finishBlock<false>(b, kick, heat_ratio);
         };
@@ -372,7 +379,7 @@ std::size_t DemSolver::firstBlockOfShare(std::size_t t, std::size_t threads) con
     return b;
 }
 
-template <bool kHeat>
+template <bool kHeat, bool kFlat>
 void DemSolver::pairBlock(std::size_t b) noexcept {
     Particles& p = m_particles;
     NeighborList& list = m_neighbors;
@@ -463,58 +470,91 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
             }
         }
         pairForces(arrays, conduction, m_table, dt, e0, count, m_one_material);
-        // The sums in entry order, row by row: i's in registers, j's straight into the block's
-        // particles, or, when j is in a later block, the entry into the block's next slot. A
+        // The sums in entry order. j's side of an entry goes straight into the block's
+        // particle, or, when j is in a later block, the entry into the block's next slot. A
         // branch, although a quarter of the entries cross at 100 000 spheres: writing every
         // entry to the slot and sending the j-side sums of cross entries to a sink instead
         // (no branch on the entry) ran 6 % slower there, with fewer registers for the loop.
-        for (std::uint32_t r = first_row, c = 0; c < count; ++r) {
-            const std::uint32_t row_end = std::min(row_start[r + 1] - e0, count);
-            Vec3 force_i;
-            Vec3 axis_i;
-            double heat_i = 0.0;
-            double conductance_i = 0.0;
-            const double temperature_i = kHeat ? temperature[r] : 0.0;
-            for (; c < row_end; ++c) {
+        const auto add_to_j = [&](std::uint32_t r, std::uint32_t j, const Vec3& f, const Vec3& axis,
+                                  double k, double flow) {
+            if (j < end) {
+                force_sum[j] -= f;
+                axis_sum[j] += axis;
+                if constexpr (kHeat) {
+                    heat_sum[j] -= flow;
+                    conductance_sum[j] += static_cast<float>(k);
+                }
+            } else {
+                cross_force[slot] = f;
+                cross_source[slot] = r;
+                if constexpr (kHeat) {
+                    cross_conductance[slot] = k;
+                }
+                ++slot;
+            }
+        };
+        if constexpr (kFlat) {
+            // i's side too into the particle, entry by entry: no loop per row, whose exit
+            // (rows of 0-7 entries) mispredicts about once a row and, on a bed larger than the
+            // cache, throws away the neighbours' loads in flight (see DemSettings).
+            for (std::uint32_t c = 0; c < count; ++c) {
                 if (prefetch) {
                     // The next chunk's history, one hint per entry: spread out, so the hints
                     // never wait for the line fill buffers as a burst at the chunk's start did.
                     prefetchForWrite(history, e0 + c + kChunk);
                 }
+                const std::uint32_t r = chunk_owner[c];
                 const std::uint32_t j = neighbor[e0 + c];
                 const Vec3 f = chunk_force[c];
                 const Vec3 axis = chunk_axis[c];
-                force_i += f;
-                axis_i += axis;
+                force_sum[r] += f;
+                axis_sum[r] += axis;
                 double k = 0.0;
                 double flow = 0.0;
                 if constexpr (kHeat) {
                     k = chunk_conductance[c];
-                    flow = k * (temperature[j] - temperature_i); // into i
-                    heat_i += flow;
-                    conductance_i += k;
+                    flow = k * (temperature[j] - temperature[r]); // into i
+                    heat_sum[r] += flow;
+                    conductance_sum[r] += static_cast<float>(k);
                 }
-                if (j < end) {
-                    force_sum[j] -= f;
-                    axis_sum[j] += axis;
-                    if constexpr (kHeat) {
-                        heat_sum[j] -= flow;
-                        conductance_sum[j] += static_cast<float>(k);
-                    }
-                } else {
-                    cross_force[slot] = f;
-                    cross_source[slot] = r;
-                    if constexpr (kHeat) {
-                        cross_conductance[slot] = k;
-                    }
-                    ++slot;
-                }
+                add_to_j(r, j, f, axis, k, flow);
             }
-            force_sum[r] += force_i;
-            axis_sum[r] += axis_i;
-            if constexpr (kHeat) {
-                heat_sum[r] += heat_i;
-                conductance_sum[r] += static_cast<float>(conductance_i);
+        } else {
+            // Row by row, i's sums in registers, added to the particle at the row's end.
+            for (std::uint32_t r = first_row, c = 0; c < count; ++r) {
+                const std::uint32_t row_end = std::min(row_start[r + 1] - e0, count);
+                Vec3 force_i;
+                Vec3 axis_i;
+                double heat_i = 0.0;
+                double conductance_i = 0.0;
+                const double temperature_i = kHeat ? temperature[r] : 0.0;
+                for (; c < row_end; ++c) {
+                    if (prefetch) {
+                        // The next chunk's history, one hint per entry: spread out, so the hints
+                        // never wait for the line fill buffers as a burst at the chunk's start did.
+                        prefetchForWrite(history, e0 + c + kChunk);
+                    }
+                    const std::uint32_t j = neighbor[e0 + c];
+                    const Vec3 f = chunk_force[c];
+                    const Vec3 axis = chunk_axis[c];
+                    force_i += f;
+                    axis_i += axis;
+                    double k = 0.0;
+                    double flow = 0.0;
+                    if constexpr (kHeat) {
+                        k = chunk_conductance[c];
+                        flow = k * (temperature[j] - temperature_i); // into i
+                        heat_i += flow;
+                        conductance_i += k;
+                    }
+                    add_to_j(r, j, f, axis, k, flow);
+                }
+                force_sum[r] += force_i;
+                axis_sum[r] += axis_i;
+                if constexpr (kHeat) {
+                    heat_sum[r] += heat_i;
+                    conductance_sum[r] += static_cast<float>(conductance_i);
+                }
             }
         }
     }

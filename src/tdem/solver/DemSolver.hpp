@@ -52,6 +52,14 @@ struct DemSettings {
     /// round-off) but not on the thread count. Tests use small blocks to exercise the entries
     /// that cross blocks.
     std::size_t block_size = 0;
+    /// Beds from this size add each pair's force to both particles' sums entry by entry; smaller
+    /// ones go row by row with i's sums in registers. The row's loop exit mispredicts about once
+    /// a row, which on a bed larger than the cache also throws away the neighbours' loads in
+    /// flight; in cache the adds' trips through memory cost more. Measured against rows, with
+    /// heat (bench/pair.sh): 1 thread +4.5 % at 100 000 spheres, +13 % at 30 000, +5.5 % at
+    /// 15 000, but -2 % at 7500 (2 threads -3 %). The sums' order differs (results to
+    /// round-off), never with the thread count. Tests set it to exercise both.
+    std::size_t flat_scatter_from = 10'000;
 };
 
 /// The Rayleigh time of the smallest, fastest particle: min over particles of t_R(R, material).
@@ -157,8 +165,9 @@ private:
     /// The first block of thread t's share of the entries (t = threads: the block count).
     std::size_t firstBlockOfShare(std::size_t t, std::size_t threads) const noexcept;
     /// forcePass()'s pairs of block b: its particles' sums from the block's own entries, and
-    /// the cross entries' forces into their slots (PairBlocks), on one thread.
-    template <bool kHeat>
+    /// the cross entries' forces into their slots (PairBlocks), on one thread. `kFlat`: entry by
+    /// entry (DemSettings::flat_scatter_from).
+    template <bool kHeat, bool kFlat>
     void pairBlock(std::size_t b) noexcept;
     /// The rest of forcePass() for block b, on one thread, once the pairs of every block reaching
     /// into it are done (the earlier blocks' on one thread, all on several): the cross slots

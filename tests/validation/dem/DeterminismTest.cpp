@@ -1,8 +1,10 @@
 #include "tdem/geometry/Wall.hpp"
 #include "tdem/solver/DemSolver.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <gtest/gtest.h>
+#include <limits>
 #include <omp.h>
 #include <random>
 #include <vector>
@@ -55,6 +57,7 @@ struct FallOptions {
     double max_skin = 0.0; ///< DemSettings'
     std::size_t sort_interval = 1;
     std::size_t block_size = 0; ///< DemSettings'
+    std::size_t flat_scatter_from = DemSettings{}.flat_scatter_from;
 };
 
 State fall(const FallOptions& o) {
@@ -72,6 +75,7 @@ State fall(const FallOptions& o) {
     settings.max_skin = o.max_skin;
     settings.sort_interval = o.sort_interval;
     settings.block_size = o.block_size;
+    settings.flat_scatter_from = o.flat_scatter_from;
     DemSolver solver(p, walls, materials, settings);
     State state;
     PairContacts pairs;
@@ -130,6 +134,82 @@ TEST(Determinism, OneAndTwoThreadsAgreeBitwiseWhenManyEntriesCrossBlocks) {
     EXPECT_GT(4 * one.cross_slots, one.entries);
     EXPECT_GT(one.cross_slots, 30u);
     expectSameState(one, two);
+}
+
+TEST(Determinism, OneAndTwoThreadsAgreeBitwiseEntryByEntry) {
+    // The sums that large beds use (DemSettings::flat_scatter_from), with many cross entries.
+    FallOptions o;
+    o.block_size = 16;
+    o.flat_scatter_from = 0;
+    const State one = fall(o);
+    o.threads = 2;
+    const State two = fall(o);
+    EXPECT_GT(one.cross_slots, 30u);
+    expectSameState(one, two);
+}
+
+TEST(Determinism, EntryByEntrySumsEqualTheRowSumsToRoundOff) {
+    // The same forces and torques, summed in another order. A lattice of spheres 0.5 % closer
+    // than touching, in random motion (so that damping and the tangential spring's first step
+    // give every contact its own force and torque), against the wall and the floor; both
+    // solvers compute the forces once (their constructors), in blocks of 16 so that cross
+    // entries are summed too.
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    const double spacing = 0.995 * 2.0 * kRadius;
+    Particles p;
+    for (int k = 0; k < 8; ++k) {
+        for (int a = -2; a <= 2; ++a) {
+            for (int b = -2; b <= 2; ++b) {
+                const Vec3 x{a * spacing, b * spacing, 0.995 * kRadius + k * spacing};
+                if (std::hypot(x.x, x.y) + kRadius < kContainerRadius + 0.01 * kRadius) {
+                    p.add(x, kRadius);
+                    p.velocity.back() = Vec3{unit(rng), unit(rng), unit(rng)} * 0.5;
+                    p.angular_velocity.back() = Vec3{unit(rng), unit(rng), unit(rng)} * 200.0;
+                }
+            }
+        }
+    }
+    Walls walls = cylinderContainer(kContainerRadius, std::nullopt);
+    Material soft;
+    soft.youngs_modulus = 5e7;
+    const std::vector<Material> materials{soft};
+    DemSettings settings;
+    settings.dt = 0.2 * rayleighTime(p, materials);
+    settings.parallel_threshold = 0;
+    settings.block_size = 16;
+    Particles rows = p;
+    Particles flat = p;
+    Walls rows_walls = walls;
+    Walls flat_walls = walls;
+    settings.flat_scatter_from = std::numeric_limits<std::size_t>::max();
+    const DemSolver by_rows(rows, rows_walls, materials, settings);
+    settings.flat_scatter_from = 0;
+    const DemSolver by_entries(flat, flat_walls, materials, settings);
+    PairContacts pairs;
+    WallContacts wall_contacts;
+    by_rows.contacts(pairs, wall_contacts);
+    EXPECT_GT(pairs.size(), 2 * p.size()); // 403 among 168 spheres
+    EXPECT_GT(wall_contacts.size(), 20u);  // the floor under the first layer
+
+    EXPECT_GT(by_rows.neighbors().blocks().slots(), 100u);
+    // A sphere's sum has at most a dozen terms of at most the largest contact force F: summed
+    // in another order they differ by a few ulps of F (2^-52 F = 2e-16 F each), where an entry
+    // lost, doubled or given to the wrong sphere would be off by a contact force.
+    double largest_force = 0.0;
+    double largest_torque = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        largest_force = std::max(largest_force, norm(rows.force[i]));
+        largest_torque = std::max(largest_torque, norm(rows.torque[i]));
+    }
+    ASSERT_GT(largest_torque, 0.0);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        EXPECT_LT(norm(flat.force[i] - rows.force[i]), 1e-14 * largest_force) << "sphere " << i;
+        EXPECT_LT(norm(flat.torque[i] - rows.torque[i]), 1e-14 * largest_torque) << "sphere " << i;
+        differ += flat.force[i] == rows.force[i] ? 0 : 1;
+    }
+    EXPECT_GT(differ, 0u); // the two really sum in another order
 }
 
 TEST(Determinism, TheSkinChangesTheWorkNotTheResult) {

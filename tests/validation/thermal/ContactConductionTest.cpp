@@ -80,6 +80,7 @@ struct Options {
     int threads = 1;
     double source = 0.0;
     std::size_t block_size = 0; ///< DemSettings'
+    std::size_t flat_scatter_from = DemSettings{}.flat_scatter_from;
 };
 
 HeatRun run(const Options& o, std::uint64_t steps) {
@@ -92,6 +93,7 @@ HeatRun run(const Options& o, std::uint64_t steps) {
     settings.dt = 0.2 * rayleighTime(p, m);
     settings.parallel_threshold = 0; // small, but every loop runs on all threads
     settings.block_size = o.block_size;
+    settings.flat_scatter_from = o.flat_scatter_from;
     DemSolver solver(p, walls, m, settings);
     std::fill(p.heat_source.begin(), p.heat_source.end(), o.source);
     HeatRun r;
@@ -195,6 +197,16 @@ TEST(ContactConduction, MatchesTheStaticNetworkWhenManyEntriesCrossBlocks) {
     EXPECT_GT(run(o, 200).cross_slots, 100u);
 }
 
+TEST(ContactConduction, MatchesTheStaticNetworkEntryByEntry) {
+    // The sums that large beds use (DemSettings::flat_scatter_from), cross entries included.
+    Options o;
+    o.block_size = 16;
+    o.flat_scatter_from = 0;
+    expectSameTemperatures(o);
+    o.two_materials = true;
+    expectSameTemperatures(o);
+}
+
 TEST(ContactConduction, BooksCloseWithSourcesAndAHotFloor) {
     Options o;
     o.source = 0.05; // [W] per particle
@@ -226,6 +238,14 @@ TEST(ContactConduction, TemperaturesDoNotDependOnTheThreadCount) {
     EXPECT_EQ(c.temperature, d.temperature);
     EXPECT_EQ(c.position, d.position);
     EXPECT_EQ(c.balance.wall_heat_in, d.balance.wall_heat_in);
+    // And entry by entry (the large beds' sums).
+    one.flat_scatter_from = 0;
+    two.flat_scatter_from = 0;
+    const HeatRun e = run(one, 1000);
+    const HeatRun f = run(two, 1000);
+    EXPECT_EQ(e.temperature, f.temperature);
+    EXPECT_EQ(e.position, f.position);
+    EXPECT_EQ(e.balance.wall_heat_in, f.balance.wall_heat_in);
 }
 
 TEST(ContactConduction, OneStepOfTwoTouchingSpheresAndAWallByHand) {
