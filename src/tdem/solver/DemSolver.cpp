@@ -530,9 +530,7 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
                 const double temperature_i = kHeat ? temperature[r] : 0.0;
                 for (; c < row_end; ++c) {
                     if (prefetch) {
-                        // The next chunk's history, one hint per entry: spread out, so the hints
-                        // never wait for the line fill buffers as a burst at the chunk's start did.
-                        prefetchForWrite(history, e0 + c + kChunk);
+                        prefetchForWrite(history, e0 + c + kChunk); // as in the flat loop
                     }
                     const std::uint32_t j = neighbor[e0 + c];
                     const Vec3 f = chunk_force[c];
