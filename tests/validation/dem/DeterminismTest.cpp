@@ -151,7 +151,7 @@ TEST(Determinism, OneAndTwoThreadsAgreeBitwiseEntryByEntry) {
 TEST(Determinism, EntryByEntrySumsEqualTheRowSumsToRoundOff) {
     // The same forces and torques, summed in another order. A lattice of spheres 0.5 % closer
     // than touching, in random motion (so that damping and the tangential spring's first step
-    // give every contact its own force and torque), against the wall and the floor; both
+    // give every contact its own force and torque), the first layer on the floor; both
     // solvers compute the forces once (their constructors), in blocks of 16 so that cross
     // entries are summed too.
     std::mt19937_64 rng(7);
@@ -190,8 +190,7 @@ TEST(Determinism, EntryByEntrySumsEqualTheRowSumsToRoundOff) {
     WallContacts wall_contacts;
     by_rows.contacts(pairs, wall_contacts);
     EXPECT_GT(pairs.size(), 2 * p.size()); // 403 among 168 spheres
-    EXPECT_GT(wall_contacts.size(), 20u);  // the floor under the first layer
-
+    EXPECT_GT(wall_contacts.size(), 20u); // the floor under the first layer
     EXPECT_GT(by_rows.neighbors().blocks().slots(), 100u);
     // A sphere's sum has at most a dozen terms of at most the largest contact force F: summed
     // in another order they differ by a few ulps of F (2^-52 F = 2e-16 F each), where an entry
