@@ -190,7 +190,7 @@ TEST(Determinism, EntryByEntrySumsEqualTheRowSumsToRoundOff) {
     WallContacts wall_contacts;
     by_rows.contacts(pairs, wall_contacts);
     EXPECT_GT(pairs.size(), 2 * p.size()); // 403 among 168 spheres
-    EXPECT_GT(wall_contacts.size(), 20u); // the floor under the first layer
+    EXPECT_GT(wall_contacts.size(), 20u);  // the floor under the first layer
     EXPECT_GT(by_rows.neighbors().blocks().slots(), 100u);
     // A sphere's sum has at most a dozen terms of at most the largest contact force F: summed
     // in another order they differ by a few ulps of F (2^-52 F = 2e-16 F each), where an entry
