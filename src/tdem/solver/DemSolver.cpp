@@ -430,7 +430,7 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
     }
     const double dt = m_settings.dt;
     const bool prefetch = p.size() >= kPrefetchFromParticles;
-    const TangentialHistory* history = list.history.data(); // only hinted here
+    const TangentialHistory* history = arrays.history; // only hinted here
     std::uint32_t slot = blocks.firstSlot(b);
     const std::uint32_t entries_end = row_start[end];
     std::uint32_t chunk_row_ends[kChunk];
