@@ -409,8 +409,9 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
     // added in entry order: the vectorised loop, without a force array the size of the list.
     constexpr std::size_t kChunk = 256;
     std::uint32_t chunk_owner[kChunk];
-    Vec3 chunk_force[kChunk];
-    Vec3 chunk_axis[kChunk];
+    // Component by component, so the vectorised loop stores eight entries' x at once.
+    alignas(64) double chunk_force[3][kChunk];
+    alignas(64) double chunk_axis[3][kChunk];
     double chunk_conductance[kChunk];
     const PairForceArrays arrays{p.position.data(),
                                  p.velocity.data(),
@@ -421,8 +422,8 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
                                  neighbor,
                                  list.history.data(),
                                  chunk_owner,
-                                 chunk_force,
-                                 chunk_axis};
+                                 {chunk_force[0], chunk_force[1], chunk_force[2]},
+                                 {chunk_axis[0], chunk_axis[1], chunk_axis[2]}};
     PairConductionArrays conduction;
     if constexpr (kHeat) {
         conduction = {m_conduction->radiusFactor(), m_conduction->pairCoefficients(),
@@ -505,8 +506,8 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
                 }
                 const std::uint32_t r = chunk_owner[c];
                 const std::uint32_t j = neighbor[e0 + c];
-                const Vec3 f = chunk_force[c];
-                const Vec3 axis = chunk_axis[c];
+                const Vec3 f{chunk_force[0][c], chunk_force[1][c], chunk_force[2][c]};
+                const Vec3 axis{chunk_axis[0][c], chunk_axis[1][c], chunk_axis[2][c]};
                 force_sum[r] += f;
                 axis_sum[r] += axis;
                 double k = 0.0;
@@ -533,8 +534,8 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
                         prefetchForWrite(history, e0 + c + kChunk); // as in the flat loop
                     }
                     const std::uint32_t j = neighbor[e0 + c];
-                    const Vec3 f = chunk_force[c];
-                    const Vec3 axis = chunk_axis[c];
+                    const Vec3 f{chunk_force[0][c], chunk_force[1][c], chunk_force[2][c]};
+                    const Vec3 axis{chunk_axis[0][c], chunk_axis[1][c], chunk_axis[2][c]};
                     force_i += f;
                     axis_i += axis;
                     double k = 0.0;

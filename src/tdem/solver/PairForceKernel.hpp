@@ -13,6 +13,14 @@
 
 namespace tdem {
 
+/// Three arrays of one vector's components: the chunk's outputs, so that eight entries' x
+/// components are one contiguous store.
+struct Vec3Columns {
+    double* __restrict x;
+    double* __restrict y;
+    double* __restrict z;
+};
+
 /// The particle arrays and list arrays the pair loop reads and writes. Restrict: the outputs
 /// (history, force, axis) never alias the inputs. The list arrays (neighbor, history) are indexed
 /// by entry, the chunk arrays (owner, force, axis) from the chunk's first entry.
@@ -26,8 +34,8 @@ struct PairForceArrays {
     const std::uint32_t* __restrict neighbor; ///< entry -> j
     TangentialHistory* __restrict history;
     const std::uint32_t* __restrict owner; ///< chunk entry -> i
-    Vec3* __restrict force;                ///< chunk entry: force on i
-    Vec3* __restrict axis; ///< chunk entry: n x F_t; a sphere's torque is -R times it
+    Vec3Columns force;                     ///< chunk entry: force on i
+    Vec3Columns axis; ///< chunk entry: n x F_t; a sphere's torque is -R times it
 };
 
 /// What the pair loop needs to also write each entry's thermal conductance (ContactConduction):
@@ -58,8 +66,12 @@ void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
     const std::uint32_t* __restrict owner = a.owner;
     const std::uint32_t* __restrict neighbor = a.neighbor + begin;
     TangentialHistory* __restrict history = a.history + begin;
-    Vec3* __restrict chunk_force = a.force;
-    Vec3* __restrict chunk_axis = a.axis;
+    double* __restrict force_x = a.force.x;
+    double* __restrict force_y = a.force.y;
+    double* __restrict force_z = a.force.z;
+    double* __restrict axis_x = a.axis.x;
+    double* __restrict axis_y = a.axis.y;
+    double* __restrict axis_z = a.axis.z;
     double* __restrict chunk_conductance = heat.conductance;
     const double* __restrict coefficient = heat.coefficient;
     const std::size_t materials = heat.materials;
@@ -95,8 +107,14 @@ void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
             kOneMaterial ? single : table.constants(type[i], type[j]), k, contact_root, dt, h);
         history[e].spring_force = select(touching, h.spring_force, zero);
         history[e].overlap = touching ? h.overlap : 0.0;
-        chunk_force[e] = select(touching, c.force, zero);
-        chunk_axis[e] = select(touching, cross(normal, c.tangential), zero);
+        const Vec3 f = select(touching, c.force, zero);
+        const Vec3 axis = select(touching, cross(normal, c.tangential), zero);
+        force_x[e] = f.x;
+        force_y[e] = f.y;
+        force_z[e] = f.z;
+        axis_x[e] = axis.x;
+        axis_y[e] = axis.y;
+        axis_z[e] = axis.z;
         if constexpr (kHeat) {
             // ConductanceGraph's contact radius a = sqrt(factor R* delta), from the square root
             // the force already took (the same to an ulp or two; NaN where apart, not selected).
