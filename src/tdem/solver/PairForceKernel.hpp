@@ -6,46 +6,14 @@
 #include "tdem/contact/HertzMindlin.hpp"
 #include "tdem/core/Material.hpp"
 #include "tdem/core/Vec3.hpp"
+#include "tdem/solver/PairForceArrays.hpp"
+#include "tdem/solver/PairForceKernelAvx512.hpp"
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 
 namespace tdem {
-
-/// Three arrays of one vector's components: the chunk's outputs, so that eight entries' x
-/// components are one contiguous store.
-struct Vec3Columns {
-    double* __restrict x;
-    double* __restrict y;
-    double* __restrict z;
-};
-
-/// The particle arrays and list arrays the pair loop reads and writes. Restrict: the outputs
-/// (history, force, axis) never alias the inputs. The list arrays (neighbor, history) are indexed
-/// by entry, the chunk arrays (owner, force, axis) from the chunk's first entry.
-struct PairForceArrays {
-    const Vec3* __restrict position;
-    const Vec3* __restrict velocity;
-    const Vec3* __restrict spin;
-    const double* __restrict radius;
-    const double* __restrict density; ///< per material [kg/m^3]: m = rho 4/3 pi R^3
-    const std::uint16_t* __restrict type;
-    const std::uint32_t* __restrict neighbor; ///< entry -> j
-    TangentialHistory* __restrict history;
-    const std::uint32_t* __restrict owner; ///< chunk entry -> i
-    Vec3Columns force;                     ///< chunk entry: force on i
-    Vec3Columns axis; ///< chunk entry: n x F_t; a sphere's torque is -R times it
-};
-
-/// What the pair loop needs to also write each entry's thermal conductance (ContactConduction):
-/// k = g sqrt(radius_factor R* delta), g from a material-pair table (`materials` wide).
-struct PairConductionArrays {
-    double radius_factor = 0.0;
-    const double* __restrict coefficient = nullptr; ///< g per material pair
-    std::size_t materials = 0;
-    double* __restrict conductance = nullptr; ///< chunk entry [W/K], 0 where the spheres are apart
-};
 
 namespace detail {
 
@@ -126,22 +94,55 @@ void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
     }
 }
 
+/// The chunk arrays moved on by `offset` entries (the list arrays are indexed by `begin`
+/// instead): for the written-out loop's tail.
+inline PairForceArrays fromEntry(const PairForceArrays& a, std::size_t offset) noexcept {
+    PairForceArrays b = a;
+    b.owner += offset;
+    b.force = {a.force.x + offset, a.force.y + offset, a.force.z + offset};
+    b.axis = {a.axis.x + offset, a.axis.y + offset, a.axis.z + offset};
+    return b;
+}
+
+/// pairForceLoop<true, kHeat>, in AVX-512 where the build has it: eight entries at a time, the
+/// last count % 8 through the loop above.
+template <bool kHeat>
+void pairForceLoopOneMaterial(const PairForceArrays& a, const PairConductionArrays& heat,
+                              const ContactTable& table, double dt, std::size_t begin,
+                              std::size_t count) noexcept {
+#ifdef TDEM_PAIR_FORCE_AVX512
+    const std::size_t written_out = count / 8 * 8;
+    pairForceLoopAvx512<kHeat>(a, heat, table.constants(0, 0), dt, begin, written_out);
+    if (written_out == count) {
+        return;
+    }
+    PairConductionArrays tail_heat = heat;
+    if constexpr (kHeat) {
+        tail_heat.conductance += written_out;
+    }
+    pairForceLoop<true, kHeat>(fromEntry(a, written_out), tail_heat, table, dt, begin + written_out,
+                               count - written_out);
+#else
+    pairForceLoop<true, kHeat>(a, heat, table, dt, begin, count);
+#endif
+}
+
 } // namespace detail
 
 /// Entries [begin, begin + count), a chunk of a few dozen: evaluates each pair, advances its
 /// history, and writes its force and torque axis into the chunk arrays (zeros and a cleared
 /// history when the spheres are apart). Every entry is written from its own pair only. The loop
-/// is flat over entries and branch-free (hertzMindlin selects rather than branches), so with one
-/// particle material it compiles to AVX-512 with gathers: eight entries per instruction, the
-/// same numbers as a scalar loop. `one_material`: all particles are of material 0. `heat`: with
-/// a conductance array, also each entry's conductance.
+/// is flat over entries and branch-free (hertzMindlin selects rather than branches): with one
+/// particle material it runs eight entries per AVX-512 instruction (PairForceKernelAvx512.hpp),
+/// the same numbers as a scalar loop. `one_material`: all particles are of material 0. `heat`:
+/// with a conductance array, also each entry's conductance.
 inline void pairForces(const PairForceArrays& a, const PairConductionArrays& heat,
                        const ContactTable& table, double dt, std::size_t begin, std::size_t count,
                        bool one_material) noexcept {
     const bool with_heat = heat.conductance != nullptr;
     if (one_material) {
-        with_heat ? detail::pairForceLoop<true, true>(a, heat, table, dt, begin, count)
-                  : detail::pairForceLoop<true, false>(a, heat, table, dt, begin, count);
+        with_heat ? detail::pairForceLoopOneMaterial<true>(a, heat, table, dt, begin, count)
+                  : detail::pairForceLoopOneMaterial<false>(a, heat, table, dt, begin, count);
     } else {
         with_heat ? detail::pairForceLoop<false, true>(a, heat, table, dt, begin, count)
                   : detail::pairForceLoop<false, false>(a, heat, table, dt, begin, count);
