@@ -4,18 +4,18 @@
 #include "tdem/core/Error.hpp"
 #include "tdem/io/Checkpoint.hpp"
 
-#include <gtest/gtest.h>
-
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
+#include <vector>
 
 namespace {
 
@@ -54,7 +54,8 @@ std::string slurp(const fs::path& file) {
 }
 
 int runTdem(const fs::path& dir, bool resume) {
-    const std::string command = "cd '" + dir.string() + "' && '" TDEM_BINARY "' run case.toml -q -j 1" +
+    const std::string command = "cd '" + dir.string() +
+                                "' && '" TDEM_BINARY "' run case.toml -q -j 1" +
                                 (resume ? " --resume" : "") + " >> log.txt 2>&1";
     return std::system(command.c_str());
 }
@@ -89,7 +90,8 @@ bool runAndKillWhen(const fs::path& dir, const std::string& stage) {
         }
         std::freopen("log.txt", "a", stdout);
         std::freopen("log.txt", "a", stderr);
-        execl(TDEM_BINARY, "tdem", "run", "case.toml", "-q", "-j", "1", static_cast<char*>(nullptr));
+        execl(TDEM_BINARY, "tdem", "run", "case.toml", "-q", "-j", "1",
+              static_cast<char*>(nullptr));
         _exit(127);
     }
     for (;;) {
@@ -106,37 +108,61 @@ bool runAndKillWhen(const fs::path& dir, const std::string& stage) {
     }
 }
 
-class KillAndResume : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(KillAndResume, FinalStateEqualsAnUninterruptedRunBitForBit) {
+/// Runs `case_text` whole, and again killed at a checkpoint in the middle of `stage` and resumed;
+/// each of `files` (under out/) must come out the same.
+void expectResumedRunMatches(const std::string& case_text, const std::string& stage,
+                             const std::vector<std::string>& files) {
     const fs::path root =
         fs::temp_directory_path() / ("tdem-resume-" + std::to_string(::getpid()) + "-" +
-                                     std::to_string(std::hash<std::string>{}(GetParam())));
+                                     std::to_string(std::hash<std::string>{}(case_text + stage)));
     fs::remove_all(root);
     const fs::path whole = root / "whole";
     const fs::path killed = root / "killed";
     for (const fs::path& dir : {whole, killed}) {
         fs::create_directories(dir);
-        std::ofstream(dir / "case.toml") << kCase;
+        std::ofstream(dir / "case.toml") << case_text;
     }
     ASSERT_EQ(runTdem(whole, false), 0) << slurp(whole / "log.txt");
 
-    const bool was_killed = runAndKillWhen(killed, GetParam());
-    EXPECT_TRUE(was_killed) << "the run ended before a checkpoint in " << GetParam();
+    const bool was_killed = runAndKillWhen(killed, stage);
+    EXPECT_TRUE(was_killed) << "the run ended before a checkpoint in " << stage;
     ASSERT_EQ(runTdem(killed, true), 0) << slurp(killed / "log.txt");
     // It continued inside the stage (the checkpoint could be a later one of the same stage).
-    EXPECT_NE(slurp(killed / "log.txt").find(std::string("(stage ") + GetParam() + " unfinished"),
-              std::string::npos)
+    EXPECT_NE(slurp(killed / "log.txt").find("(stage " + stage + " unfinished"), std::string::npos)
         << slurp(killed / "log.txt");
 
-    for (const char* file : {"settle/state.csv", "compress/plate.csv", "compress/p0.03/state.csv",
-                             "compress/p0.1/state.csv", "heat/p0.03/profile.csv",
-                             "heat/p0.1/state.csv", "heat/p0.1/profile.csv"}) {
+    for (const std::string& file : files) {
         const std::string expected = slurp(whole / "out" / file);
         ASSERT_FALSE(expected.empty()) << file;
         EXPECT_EQ(slurp(killed / "out" / file), expected) << file << " differs after the resume";
     }
     fs::remove_all(root);
+}
+
+class KillAndResume : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(KillAndResume, FinalStateEqualsAnUninterruptedRunBitForBit) {
+    expectResumedRunMatches(kCase, GetParam(),
+                            {"settle/state.csv", "compress/plate.csv", "compress/p0.03/state.csv",
+                             "compress/p0.1/state.csv", "heat/p0.03/profile.csv",
+                             "heat/p0.1/state.csv", "heat/p0.1/profile.csv"});
+}
+
+// Heat coupled to the moving bed: its books (heat.csv, every 100 heat steps, and the totals in
+// summary.json) go on from the checkpoint's, rather than starting again at the resume.
+TEST(KillAndResume, CoupledHeatBooksContinueFromTheCheckpoint) {
+    std::string coupled = kCase;
+    const std::size_t heat = coupled.find("[heat]");
+    const std::size_t output = coupled.find("[output]");
+    coupled.replace(heat, output - heat, R"([heat]
+coupled = true
+every_n_steps = 2
+bottom_temperature = 500.0
+top_temperature = 400.0
+initial_temperature = 300.0
+)");
+    expectResumedRunMatches(coupled, "compress",
+                            {"heat/heat.csv", "heat/summary.json", "compress/p0.1/state.csv"});
 }
 
 // Killed while settling (after its first periodic checkpoint), while compressing (after the

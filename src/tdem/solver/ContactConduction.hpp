@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace tdem {
@@ -43,6 +44,8 @@ public:
     const HeatBalance& balance() const noexcept { return m_balance; }
     /// Books one heat step of length dt: the wall flows of that step [W] and the sources' total.
     void book(std::span<const double> wall_heat_flow, double source_total, double dt);
+    /// Continues books kept elsewhere (a checkpoint's, on --resume).
+    void restoreBalance(HeatBalance balance) { m_balance = std::move(balance); }
 
 private:
     double m_radius_factor;

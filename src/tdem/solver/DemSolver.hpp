@@ -145,6 +145,7 @@ public:
     const ContactConduction* conduction() const noexcept {
         return m_conduction ? &*m_conduction : nullptr;
     }
+    ContactConduction* conduction() noexcept { return m_conduction ? &*m_conduction : nullptr; }
 
     /// Called at the end of every step (e.g. coupled heat every n steps); empty: nothing.
     void setAfterStep(std::function<void()> hook) { m_after_step = std::move(hook); }

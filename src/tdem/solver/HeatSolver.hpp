@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace tdem {
@@ -47,6 +48,8 @@ public:
 
     const HeatBalance& balance() const noexcept { return m_balance; }
     void resetBalance() noexcept;
+    /// Continues books kept elsewhere (a checkpoint's, on --resume).
+    void restoreBalance(HeatBalance balance) { m_balance = std::move(balance); }
     const HeatSettings& settings() const noexcept { return m_settings; }
     /// Numeric factorisations done so far (implicit methods), to check reuse.
     std::size_t factorizationCount() const noexcept;

@@ -5,6 +5,7 @@
 #include "tdem/workflow/HeatStage.hpp"
 
 #include <algorithm>
+#include <fmt/format.h>
 
 namespace tdem {
 
@@ -29,8 +30,8 @@ CoupledHeat::CoupledHeat(const CaseConfig& config, DemSolver& solver)
     m_books.addRow({solver.time(), m_stored_start, 0.0, 0.0, 0.0});
     if (m_heat.settings().method == HeatMethod::explicit_euler) {
         // Explicit steps run inside the contact pass: no contact list or graph per heat step.
-        solver.enableConduction(ContactConduction(m_heat.settings().conductance,
-                                                  solver.materials(), m_conditions, m_every));
+        solver.enableConduction(ContactConduction(m_heat.settings().conductance, solver.materials(),
+                                                  m_conditions, m_every));
     }
 }
 
@@ -69,6 +70,76 @@ Json CoupledHeat::summary() const {
     s["wall_heat_in"] = b.wallHeatIn();
     s["source_heat_in"] = b.source_heat_in;
     return s;
+}
+
+std::vector<std::pair<std::string, double>> CoupledHeat::checkpointValues() const {
+    const HeatBalance& b = balance();
+    std::vector<std::pair<std::string, double>> values{
+        {"coupled_heat_steps", static_cast<double>(m_heat_steps)},
+        {"coupled_stored_start", m_stored_start},
+        {"coupled_time", b.time},
+        {"coupled_source_heat_in", b.source_heat_in},
+        {"coupled_walls", static_cast<double>(b.wall_heat_in.size())},
+        {"coupled_wall_flows", static_cast<double>(b.wall_heat_flow.size())}};
+    for (std::size_t w = 0; w < b.wall_heat_in.size(); ++w) {
+        values.emplace_back(fmt::format("coupled_wall_heat_in_{}", w), b.wall_heat_in[w]);
+    }
+    for (std::size_t w = 0; w < b.wall_heat_flow.size(); ++w) {
+        values.emplace_back(fmt::format("coupled_wall_heat_flow_{}", w), b.wall_heat_flow[w]);
+    }
+    return values;
+}
+
+bool CoupledHeat::restore(const CheckpointHeader& header, const CsvTable& books) {
+    const std::optional<double> heat_steps = header.progressValue("coupled_heat_steps");
+    if (!heat_steps) {
+        return false;
+    }
+    const auto value = [&](const std::string& key) {
+        const std::optional<double> v = header.progressValue(key);
+        if (!v) {
+            throw Error(fmt::format("checkpoint: the coupled heat books lack \"{}\"; start "
+                                    "afresh without --resume",
+                                    key));
+        }
+        return *v;
+    };
+    HeatBalance b;
+    b.time = value("coupled_time");
+    b.source_heat_in = value("coupled_source_heat_in");
+    b.wall_heat_in.resize(static_cast<std::size_t>(value("coupled_walls")));
+    for (std::size_t w = 0; w < b.wall_heat_in.size(); ++w) {
+        b.wall_heat_in[w] = value(fmt::format("coupled_wall_heat_in_{}", w));
+    }
+    b.wall_heat_flow.resize(static_cast<std::size_t>(value("coupled_wall_flows")));
+    for (std::size_t w = 0; w < b.wall_heat_flow.size(); ++w) {
+        b.wall_heat_flow[w] = value(fmt::format("coupled_wall_heat_flow_{}", w));
+    }
+    if (books.columns() != m_books.columns()) {
+        throw Error(fmt::format("heat.csv: columns {} where the coupled heat books have {}; start "
+                                "afresh without --resume",
+                                fmt::join(books.columns(), ","),
+                                fmt::join(m_books.columns(), ",")));
+    }
+    CsvTable rows(m_books.columns());
+    std::vector<double> row(books.columns().size());
+    for (std::size_t r = 0; r < books.rows() && books.at(r, 0) <= m_solver.time(); ++r) {
+        for (std::size_t c = 0; c < row.size(); ++c) {
+            row[c] = books.at(r, c);
+        }
+        rows.addRow(row);
+    }
+
+    const double stored_start = value("coupled_stored_start");
+    m_heat_steps = static_cast<std::uint64_t>(*heat_steps);
+    m_stored_start = stored_start;
+    m_books = std::move(rows);
+    if (ContactConduction* fused = m_solver.conduction()) {
+        fused->restoreBalance(std::move(b));
+    } else {
+        m_heat.restoreBalance(std::move(b));
+    }
+    return true;
 }
 
 } // namespace tdem

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "tdem/contact/ContactGeometry.hpp"
+#include "tdem/io/Checkpoint.hpp"
 #include "tdem/io/Csv.hpp"
 #include "tdem/io/Json.hpp"
 #include "tdem/solver/DemSolver.hpp"
@@ -9,6 +10,8 @@
 #include "tdem/workflow/CaseConfig.hpp"
 
 #include <cstdint>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace tdem {
@@ -29,6 +32,16 @@ public:
     const CsvTable& books() const noexcept { return m_books; }
     Json summary() const;
     const HeatBalance& balance() const noexcept;
+
+    /// What a checkpoint keeps of the books besides books(): the heat step count, the stored
+    /// heat at the start and the balance, as progress values named "coupled_...".
+    std::vector<std::pair<std::string, double>> checkpointValues() const;
+    /// On --resume, after the solver's state was restored: the books as the checkpoint in
+    /// `header` left them, `books` being the table written with it (rows after the solver's time
+    /// are dropped, as a later checkpoint's). False, and nothing changed, when the header has no
+    /// coupled values (a checkpoint written without them); tdem::Error when they are incomplete
+    /// or `books` has other columns.
+    bool restore(const CheckpointHeader& header, const CsvTable& books);
 
 private:
     DemSolver& m_solver;

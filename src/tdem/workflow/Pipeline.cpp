@@ -269,8 +269,17 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
     const HealthLimits limits;
     auto last_checkpoint = Clock::now();
     std::uint64_t last_checkpoint_step = solver.stepCount();
+    // Coupled heat (below) keeps its books in every checkpoint, and heat.csv so far beside it.
+    std::optional<CoupledHeat> coupled;
     auto checkpoint = [&](const std::string& stage,
                           std::vector<std::pair<std::string, double>> values) {
+        if (coupled) {
+            fs::create_directories(out / "heat");
+            coupled->books().write(out / "heat" / "heat.csv");
+            for (auto& value : coupled->checkpointValues()) {
+                values.push_back(std::move(value));
+            }
+        }
         fs::create_directories(checkpoints);
         writeCheckpoint(checkpointPath(checkpoints, solver.stepCount()),
                         CheckpointHeader{stage, std::move(values), case_toml, ""}, solver);
@@ -301,10 +310,26 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
         study["resumed_at_stage"] = resumed->stage;
         study["resumed_at_time"] = solver.time();
     }
-    std::optional<CoupledHeat> coupled;
     if (config.heat && config.heat->coupled) {
         coupled.emplace(config, solver);
         solver.setAfterStep([&coupled] { coupled->afterStep(); });
+        if (resumed) {
+            // The books go on from the checkpoint's, with heat.csv as it was written beside it.
+            const fs::path books = out / "heat" / "heat.csv";
+            const bool have_table = fs::exists(books);
+            if (!coupled->restore(*resumed, have_table ? readCsvTable(books)
+                                                       : CsvTable(coupled->books().columns()))) {
+                fmt::print(stderr,
+                           "tdem: warning: the checkpoint holds no coupled heat books (an older "
+                           "tdem wrote it); they start again at t = {:.6g} s\n",
+                           solver.time());
+            } else if (!have_table) {
+                fmt::print(stderr,
+                           "tdem: warning: {} is missing: the heat totals go on, its rows "
+                           "before t = {:.6g} s are lost\n",
+                           books.string(), solver.time());
+            }
+        }
     }
 
     if (config.settle && plan("settle") != Plan::Skip) {
