@@ -171,6 +171,7 @@ void pairForceLoopAvx512(const PairForceArrays& a, const PairConductionArrays& h
         const std::uint32_t* j = neighbor + e;
         const __m256i i_index = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(i));
         const __m256i j_index = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(j));
+        // A gather's indices are signed: fine below 2^31 spheres per rank (600 GB of them).
         // (Masked, from zeros: the unmasked gather's start value is another of GCC 12's warnings.)
         const __m512d ri = _mm512_mask_i32gather_pd(zero, 0xff, i_index, a.radius, 8);
         const __m512d rj = _mm512_mask_i32gather_pd(zero, 0xff, j_index, a.radius, 8);
