@@ -52,6 +52,8 @@ public:
         return m_constants[static_cast<std::size_t>(a) * m_types + b];
     }
     std::size_t types() const noexcept { return m_types; }
+    /// Every pair's constants, pair (a, b) at a * types() + b.
+    std::span<const ContactConstants> allConstants() const noexcept { return m_constants; }
 
 private:
     std::size_t m_types = 0;

@@ -104,15 +104,15 @@ inline PairForceArrays fromEntry(const PairForceArrays& a, std::size_t offset) n
     return b;
 }
 
-/// pairForceLoop<true, kHeat>, in AVX-512 where the build has it: eight entries at a time, the
-/// last count % 8 through the loop above.
-template <bool kHeat>
-void pairForceLoopOneMaterial(const PairForceArrays& a, const PairConductionArrays& heat,
-                              const ContactTable& table, double dt, std::size_t begin,
-                              std::size_t count) noexcept {
+/// pairForceLoop<kOneMaterial, kHeat>, in AVX-512 where the build has it: eight entries at a
+/// time, the last count % 8 through the loop above.
+template <bool kOneMaterial, bool kHeat>
+void pairForceLoopWrittenOut(const PairForceArrays& a, const PairConductionArrays& heat,
+                             const ContactTable& table, double dt, std::size_t begin,
+                             std::size_t count) noexcept {
 #ifdef TDEM_PAIR_FORCE_AVX512
     const std::size_t written_out = count / 8 * 8;
-    pairForceLoopAvx512<kHeat>(a, heat, table.constants(0, 0), dt, begin, written_out);
+    pairForceLoopAvx512<kOneMaterial, kHeat>(a, heat, table, dt, begin, written_out);
     if (written_out == count) {
         return;
     }
@@ -120,10 +120,10 @@ void pairForceLoopOneMaterial(const PairForceArrays& a, const PairConductionArra
     if constexpr (kHeat) {
         tail_heat.conductance += written_out;
     }
-    pairForceLoop<true, kHeat>(fromEntry(a, written_out), tail_heat, table, dt, begin + written_out,
-                               count - written_out);
+    pairForceLoop<kOneMaterial, kHeat>(fromEntry(a, written_out), tail_heat, table, dt,
+                                       begin + written_out, count - written_out);
 #else
-    pairForceLoop<true, kHeat>(a, heat, table, dt, begin, count);
+    pairForceLoop<kOneMaterial, kHeat>(a, heat, table, dt, begin, count);
 #endif
 }
 
@@ -132,20 +132,20 @@ void pairForceLoopOneMaterial(const PairForceArrays& a, const PairConductionArra
 /// Entries [begin, begin + count), a chunk of a few dozen: evaluates each pair, advances its
 /// history, and writes its force and torque axis into the chunk arrays (zeros and a cleared
 /// history when the spheres are apart). Every entry is written from its own pair only. The loop
-/// is flat over entries and branch-free (hertzMindlin selects rather than branches): with one
-/// particle material it runs eight entries per AVX-512 instruction (PairForceKernelAvx512.hpp),
-/// the same numbers as a scalar loop. `one_material`: all particles are of material 0. `heat`:
+/// is flat over entries and branch-free (hertzMindlin selects rather than branches): on a build
+/// with AVX-512 it runs eight entries per instruction (PairForceKernelAvx512.hpp), the same
+/// numbers as a scalar loop. `one_material`: all particles are of material 0. `heat`:
 /// with a conductance array, also each entry's conductance.
 inline void pairForces(const PairForceArrays& a, const PairConductionArrays& heat,
                        const ContactTable& table, double dt, std::size_t begin, std::size_t count,
                        bool one_material) noexcept {
     const bool with_heat = heat.conductance != nullptr;
     if (one_material) {
-        with_heat ? detail::pairForceLoopOneMaterial<true>(a, heat, table, dt, begin, count)
-                  : detail::pairForceLoopOneMaterial<false>(a, heat, table, dt, begin, count);
+        with_heat ? detail::pairForceLoopWrittenOut<true, true>(a, heat, table, dt, begin, count)
+                  : detail::pairForceLoopWrittenOut<true, false>(a, heat, table, dt, begin, count);
     } else {
-        with_heat ? detail::pairForceLoop<false, true>(a, heat, table, dt, begin, count)
-                  : detail::pairForceLoop<false, false>(a, heat, table, dt, begin, count);
+        with_heat ? detail::pairForceLoopWrittenOut<false, true>(a, heat, table, dt, begin, count)
+                  : detail::pairForceLoopWrittenOut<false, false>(a, heat, table, dt, begin, count);
     }
 }
 

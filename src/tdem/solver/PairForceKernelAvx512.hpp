@@ -1,11 +1,13 @@
 #pragma once
 
-// The pair loop for one particle material written out in AVX-512, eight entries per instruction.
+// The pair loop written out in AVX-512, eight entries per instruction: with one particle material
+// (the pair's constants broadcast) or several (gathered from the material tables per entry).
 //
-// Why by hand: GCC vectorises the loop of PairForceKernel.hpp, but it loads each component of
-// the six gathered vectors (x, v, w of i and of j) with its own scalar load and insert, about
-// half of the loop's instructions. Here a sphere's vector is one masked 256-bit load and eight
-// of them are transposed into three component vectors with seven shuffles.
+// Why by hand: GCC vectorises the loop of PairForceKernel.hpp for one material, but it loads each
+// component of the six gathered vectors (x, v, w of i and of j) with its own scalar load and
+// insert, about half of the loop's instructions; for several materials it does not vectorise it
+// at all (the per-entry lookup of the pair's constants). Here a sphere's vector is one masked
+// 256-bit load and eight of them are transposed into three component vectors with seven shuffles.
 //
 // Bitwise the same as the loop of PairForceKernel.hpp: every product, sum, quotient and square
 // root is the same IEEE operation on the same operands in the same order (the build never
@@ -33,20 +35,23 @@ namespace tdem::detail {
 static_assert(sizeof(Vec3) == 3 * sizeof(double));
 static_assert(sizeof(TangentialHistory) == 4 * sizeof(double));
 
+// The helpers below are always inlined: a call would pass their vectors through memory, and past
+// a few uses GCC 12 stops inlining gatherVec3 on its own (the out-of-line copy cost 6 % at 7500).
+//
 // GCC 12's unmasked forms of a few intrinsics start from an "undefined" vector that it then
 // warns of (-Wmaybe-uninitialized, GCC bug 105593); the masked forms with every lane kept
 // compile to the same instructions and do not warn.
-inline __m512d unpackLow(__m512d a, __m512d b) noexcept {
+[[gnu::always_inline]] inline __m512d unpackLow(__m512d a, __m512d b) noexcept {
     return _mm512_maskz_unpacklo_pd(0xff, a, b);
 }
-inline __m512d unpackHigh(__m512d a, __m512d b) noexcept {
+[[gnu::always_inline]] inline __m512d unpackHigh(__m512d a, __m512d b) noexcept {
     return _mm512_maskz_unpackhi_pd(0xff, a, b);
 }
-inline __m512d squareRoot(__m512d a) noexcept {
+[[gnu::always_inline]] inline __m512d squareRoot(__m512d a) noexcept {
     return _mm512_maskz_sqrt_pd(0xff, a);
 }
 /// a in the low half, b in the high half.
-inline __m512d halves(__m256d a, __m256d b) noexcept {
+[[gnu::always_inline]] inline __m512d halves(__m256d a, __m256d b) noexcept {
     return _mm512_maskz_insertf64x4(0xff, _mm512_maskz_insertf64x4(0xff, _mm512_setzero_pd(), a, 0),
                                     b, 1);
 }
@@ -60,8 +65,8 @@ struct Lanes3 {
 
 /// base[index[0]] .. base[index[7]]. The mask keeps each load inside its 24-byte record, so the
 /// last sphere's never reads past the array.
-inline Lanes3 gatherVec3(const Vec3* __restrict base,
-                         const std::uint32_t* __restrict index) noexcept {
+[[gnu::always_inline]] inline Lanes3 gatherVec3(const Vec3* __restrict base,
+                                                const std::uint32_t* __restrict index) noexcept {
     const auto record = [&](int k) { return _mm256_maskz_loadu_pd(0x7, &base[index[k]].x); };
     const auto pair = [&](int lo, int hi) { return halves(record(lo), record(hi)); };
     const __m512d r04 = pair(0, 4); // x0 y0 z0 0 | x4 y4 z4 0
@@ -84,7 +89,8 @@ struct HistoryLanes {
     __m512d overlap;
 };
 
-inline HistoryLanes loadHistory(const TangentialHistory* __restrict h) noexcept {
+[[gnu::always_inline]] inline HistoryLanes
+loadHistory(const TangentialHistory* __restrict h) noexcept {
     const double* p = &h->spring_force.x;
     const __m512d h01 = _mm512_loadu_pd(p); // sx0 sy0 sz0 d0 | sx1 sy1 sz1 d1
     const __m512d h23 = _mm512_loadu_pd(p + 8);
@@ -102,7 +108,8 @@ inline HistoryLanes loadHistory(const TangentialHistory* __restrict h) noexcept 
 }
 
 /// The inverse of loadHistory.
-inline void storeHistory(TangentialHistory* __restrict h, const HistoryLanes& v) noexcept {
+[[gnu::always_inline]] inline void storeHistory(TangentialHistory* __restrict h,
+                                                const HistoryLanes& v) noexcept {
     const __m512i first = _mm512_setr_epi64(0, 2, 8, 10, 1, 3, 9, 11);    // entries 0-3
     const __m512i second = _mm512_setr_epi64(4, 6, 12, 14, 5, 7, 13, 15); // entries 4-7
     const __m512d xz03 = _mm512_permutex2var_pd(v.spring.x, first, v.spring.z);
@@ -116,11 +123,67 @@ inline void storeHistory(TangentialHistory* __restrict h, const HistoryLanes& v)
     _mm512_storeu_pd(p + 24, unpackHigh(xz47, yd47));
 }
 
-/// Entries [begin, begin + count) of pairForceLoop<true, kHeat>, count a multiple of 8, the same
-/// arrays and the same results.
+/// What eight entries' material pairs make of them: the masses' densities, the contact
+/// constants (ContactConstants) and the conductance coefficient.
+struct PairLanes {
+    __m512d density_i;
+    __m512d density_j;
+    __m512d normal_factor;
+    __m512d shear_factor;
+    __m512d damping_ratio;
+    __m512d tangential_damping;
+    __m512d friction;
+    __m512d coefficient; ///< g; zero without heat
+};
+
+/// The lanes of one material pair, for every entry.
+[[gnu::always_inline]] inline PairLanes broadcast(double density, const ContactConstants& c,
+                                                  double coefficient) noexcept {
+    return {_mm512_set1_pd(density),         _mm512_set1_pd(density),
+            _mm512_set1_pd(c.normal_factor), _mm512_set1_pd(c.shear_factor),
+            _mm512_set1_pd(c.damping_ratio), _mm512_set1_pd(c.tangential_damping),
+            _mm512_set1_pd(c.friction),      _mm512_set1_pd(coefficient)};
+}
+
+/// The lanes of entries i[0..7] - j[0..7] from the material tables, gathered (the tables are a
+/// few hundred bytes and stay in L1).
 template <bool kHeat>
+[[gnu::always_inline]] inline PairLanes
+gatherPairs(const PairForceArrays& a, const PairConductionArrays& heat, const ContactTable& table,
+            const std::uint32_t* __restrict i, const std::uint32_t* __restrict j) noexcept {
+    static_assert(sizeof(ContactConstants) == 5 * sizeof(double));
+    const std::uint16_t* __restrict type = a.type;
+    const auto types = [&](const std::uint32_t* index) {
+        return _mm256_setr_epi32(type[index[0]], type[index[1]], type[index[2]], type[index[3]],
+                                 type[index[4]], type[index[5]], type[index[6]], type[index[7]]);
+    };
+    const __m256i ti = types(i);
+    const __m256i tj = types(j);
+    const auto pair_of = [&](std::size_t width) {
+        return _mm256_add_epi32(_mm256_mullo_epi32(ti, _mm256_set1_epi32(static_cast<int>(width))),
+                                tj);
+    };
+    const __m256i fields =
+        _mm256_mullo_epi32(pair_of(table.types()), _mm256_set1_epi32(5)); // 5 doubles a pair
+    const double* constants = reinterpret_cast<const double*>(table.allConstants().data());
+    const auto gather = [](__m256i index, const double* base) {
+        return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xff, index, base, 8);
+    };
+    return {gather(ti, a.density),
+            gather(tj, a.density),
+            gather(fields, constants + 0),
+            gather(fields, constants + 1),
+            gather(fields, constants + 2),
+            gather(fields, constants + 3),
+            gather(fields, constants + 4),
+            kHeat ? gather(pair_of(heat.materials), heat.coefficient) : _mm512_setzero_pd()};
+}
+
+/// Entries [begin, begin + count) of pairForceLoop<kOneMaterial, kHeat>, count a multiple of 8,
+/// the same arrays and the same results.
+template <bool kOneMaterial, bool kHeat>
 void pairForceLoopAvx512(const PairForceArrays& a, const PairConductionArrays& heat,
-                         const ContactConstants& c, double dt, std::size_t begin,
+                         const ContactTable& table, double dt, std::size_t begin,
                          std::size_t count) noexcept {
     const auto mul = [](__m512d p, __m512d q) { return _mm512_mul_pd(p, q); };
     const auto add = [](__m512d p, __m512d q) { return _mm512_add_pd(p, q); };
@@ -153,15 +216,10 @@ void pairForceLoopAvx512(const PairForceArrays& a, const PairConductionArrays& h
     const __m512d half = _mm512_set1_pd(0.5);
     const __m512d small = _mm512_set1_pd(1e-8);
     const __m512d volume = _mm512_set1_pd(4.0 / 3.0 * std::numbers::pi);
-    const __m512d density = _mm512_set1_pd(a.density[0]);
-    const __m512d normal_factor = _mm512_set1_pd(c.normal_factor);
-    const __m512d shear_factor = _mm512_set1_pd(c.shear_factor);
-    const __m512d damping_ratio = _mm512_set1_pd(c.damping_ratio);
-    const __m512d tangential_damping = _mm512_set1_pd(c.tangential_damping);
-    const __m512d friction = _mm512_set1_pd(c.friction);
     const __m512d step = _mm512_set1_pd(dt);
     const __m512d sqrt_radius_factor = _mm512_set1_pd(std::sqrt(heat.radius_factor));
-    const __m512d coefficient = _mm512_set1_pd(kHeat ? heat.coefficient[0] : 0.0);
+    const PairLanes single =
+        broadcast(a.density[0], table.constants(0, 0), kHeat ? heat.coefficient[0] : 0.0);
 
     const std::uint32_t* __restrict owner = a.owner;
     const std::uint32_t* __restrict neighbor = a.neighbor + begin;
@@ -175,14 +233,20 @@ void pairForceLoopAvx512(const PairForceArrays& a, const PairConductionArrays& h
         // (Masked, from zeros: the unmasked gather's start value is another of GCC 12's warnings.)
         const __m512d ri = _mm512_mask_i32gather_pd(zero, 0xff, i_index, a.radius, 8);
         const __m512d rj = _mm512_mask_i32gather_pd(zero, 0xff, j_index, a.radius, 8);
+        PairLanes gathered;
+        if constexpr (!kOneMaterial) {
+            gathered = gatherPairs<kHeat>(a, heat, table, i, j);
+        }
+        const PairLanes& c = kOneMaterial ? single : gathered;
 
         const Lanes3 d = minus(gatherVec3(a.position, i), gatherVec3(a.position, j));
         const __m512d distance2 = dot(d, d);
         const __m512d reach = add(ri, rj);
         const __mmask8 touching = less(distance2, mul(reach, reach));
         const __m512d distance = squareRoot(distance2);
-        const __m512d mi = mul(density, mul(mul(mul(volume, ri), ri), ri));
-        const __m512d mj = mul(density, mul(mul(mul(volume, rj), rj), rj));
+        const __m512d mi = mul(c.density_i, mul(mul(mul(volume, ri), ri), ri));
+        const __m512d mj =
+            mul(kOneMaterial ? c.density_i : c.density_j, mul(mul(mul(volume, rj), rj), rj));
         const __m512d mass_sum = add(mi, mj);
         const __m512d distance_reach = mul(distance, reach);
         const __m512d q = _mm512_div_pd(one, mul(distance_reach, mass_sum));
@@ -202,11 +266,11 @@ void pairForceLoopAvx512(const PairForceArrays& a, const PairConductionArrays& h
         // hertzMindlin.
         const HistoryLanes h = loadHistory(history + e);
         const __m512d contact_root = squareRoot(mul(r_eff, overlap));
-        const __m512d kn_sqrt_d = mul(normal_factor, contact_root);
+        const __m512d kn_sqrt_d = mul(c.normal_factor, contact_root);
         const __m512d vn = dot(rv, n);
         const __m512d damping_root = squareRoot(mul(m_eff, kn_sqrt_d));
         const __m512d fn_elastic_damped =
-            sub(mul(kn_sqrt_d, overlap), mul(mul(damping_ratio, damping_root), vn));
+            sub(mul(kn_sqrt_d, overlap), mul(mul(c.damping_ratio, damping_root), vn));
         const __m512d fn = choose(less(zero, fn_elastic_damped), fn_elastic_damped, zero);
 
         const Lanes3& old = h.spring;
@@ -224,12 +288,12 @@ void pairForceLoopAvx512(const PairForceArrays& a, const PairConductionArrays& h
             choose(less(_mm512_abs_pd(x), small), add(one, mul(half, x)), squareRoot(scale2));
         Lanes3 spring = choose3(less(zero, old_length2), scaled(projected, factor), old);
         const Lanes3 vt = minus(rv, scaled(n, vn));
-        const __m512d kt = mul(shear_factor, contact_root);
+        const __m512d kt = mul(c.shear_factor, contact_root);
         spring = minus(spring, scaled(vt, mul(kt, step)));
 
-        const __m512d eta_t = mul(tangential_damping, damping_root);
+        const __m512d eta_t = mul(c.tangential_damping, damping_root);
         Lanes3 ft = minus(spring, scaled(vt, eta_t));
-        const __m512d ft_max = mul(friction, fn);
+        const __m512d ft_max = mul(c.friction, fn);
         const __m512d ft_length2 = dot(ft, ft);
         const __mmask8 sliding = less(mul(ft_max, ft_max), ft_length2);
         ft = choose3(sliding, scaled(ft, _mm512_div_pd(ft_max, squareRoot(ft_length2))), ft);
@@ -251,7 +315,7 @@ void pairForceLoopAvx512(const PairForceArrays& a, const PairConductionArrays& h
         _mm512_storeu_pd(a.axis.z + e, kept(axis.z));
         if constexpr (kHeat) {
             _mm512_storeu_pd(heat.conductance + e,
-                             kept(mul(coefficient, mul(sqrt_radius_factor, contact_root))));
+                             kept(mul(c.coefficient, mul(sqrt_radius_factor, contact_root))));
         }
     }
 }

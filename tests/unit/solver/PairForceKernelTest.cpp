@@ -18,10 +18,10 @@
 namespace tdem {
 namespace {
 
-/// Glass spheres of radius 1 mm +- 10 % scattered in a box so small that most neighbours
-/// overlap (some deeply), random velocities and spins, and for each pair a random history:
-/// cleared, loading (old overlap smaller), unloading (larger), and springs up to twice what
-/// friction allows, so that many contacts slide.
+/// Spheres of radius 1 mm +- 10 % scattered in a box so small that most neighbours overlap
+/// (some deeply), random velocities and spins, of material 0 or, with two materials, of either
+/// at random; for each pair a random history: cleared, loading (old overlap smaller), unloading
+/// (larger), and springs up to twice what friction allows, so that many contacts slide.
 struct RandomPairs {
     std::vector<Vec3> position;
     std::vector<Vec3> velocity;
@@ -31,9 +31,9 @@ struct RandomPairs {
     std::vector<std::uint32_t> owner;
     std::vector<std::uint32_t> neighbor;
     std::vector<TangentialHistory> history;
-    std::array<double, 1> density{2500.0};
+    std::array<double, 2> density{2500.0, 4000.0};
 
-    explicit RandomPairs(std::size_t spheres) {
+    RandomPairs(std::size_t spheres, std::uint16_t materials) {
         std::mt19937_64 random(20261215);
         std::uniform_real_distribution<double> unit(-1.0, 1.0);
         const auto vec = [&](double scale) {
@@ -44,7 +44,7 @@ struct RandomPairs {
             velocity.push_back(vec(0.1));
             spin.push_back(vec(100.0));
             radius.push_back(0.001 * (1.0 + 0.1 * unit(random)));
-            type.push_back(0);
+            type.push_back(static_cast<std::uint16_t>(random() % materials));
         }
         for (std::uint32_t i = 0; i < spheres; ++i) {
             for (std::uint32_t j = i + 1; j < spheres; ++j) {
@@ -111,37 +111,44 @@ void expectSameEntry(const Outputs& a, const std::vector<TangentialHistory>& a_h
     expectSame(ha.overlap, hb.overlap, "overlap " + run, e);
 }
 
-// The written-out AVX-512 loop against the loop of PairForceKernel.hpp run one entry at a time
-// (so never vectorised), bit for bit: force, torque axis, conductance and the new history (with
-// and without heat), over contacts that load, unload, slide, start from a cleared history, and
-// pairs that are apart. The entry count is not a multiple of 8, so the tail is checked too.
-TEST(PairForceKernel, WrittenOutLoopEqualsTheScalarLoopBitwise) {
-#ifndef TDEM_PAIR_FORCE_AVX512
-    GTEST_SKIP() << "this build has no AVX-512: pairForces runs the loop it would be compared with";
-#else
-    RandomPairs pairs(96);
+#ifdef TDEM_PAIR_FORCE_AVX512
+
+/// The written-out AVX-512 loop against the loop of PairForceKernel.hpp run one entry at a time
+/// (so never vectorised), bit for bit: force, torque axis, conductance and the new history (with
+/// and without heat), over contacts that load, unload, slide, start from a cleared history, and
+/// pairs that are apart. The entry count is not a multiple of 8, so the tail is checked too.
+/// `materials` 1 or 2 (then glass and a denser, softer, rougher one, each sphere either).
+template <bool kOneMaterial>
+void expectWrittenOutLoopEqualsTheScalarLoop(std::uint16_t materials) {
+    RandomPairs pairs(96, materials);
     const std::size_t count = pairs.owner.size() / 8 * 8 - 3;
     ASSERT_GT(count, 150u);
-    Material glass;
-    const ContactTable table(std::span<const Material>(&glass, 1));
+    Material other;
+    other.density = pairs.density[1];
+    other.youngs_modulus = 2e10;
+    other.poisson_ratio = 0.3;
+    other.restitution = 0.6;
+    other.friction = 0.5;
+    const std::array<Material, 2> library{Material{}, other};
+    const ContactTable table(std::span<const Material>(library.data(), materials));
     const double dt = 1e-7;
-    const std::array<double, 1> coefficient{1.7e3};
+    const std::array<double, 4> coefficient{1.7e3, 2.3e3, 2.3e3, 2.9e3}; // g per pair
     const double radius_factor = 0.75;
 
     std::vector<TangentialHistory> history = pairs.history;
     Outputs out(count);
-    PairConductionArrays heat{radius_factor, coefficient.data(), 1, out.conductance.data()};
-    pairForces(out.arrays(pairs, history), heat, table, dt, 0, count, true);
+    PairConductionArrays heat{radius_factor, coefficient.data(), materials, out.conductance.data()};
+    pairForces(out.arrays(pairs, history), heat, table, dt, 0, count, kOneMaterial);
     // Without heat, the loop's other instance.
     std::vector<TangentialHistory> plain_history = pairs.history;
     Outputs plain(count);
     pairForces(plain.arrays(pairs, plain_history), PairConductionArrays{}, table, dt, 0, count,
-               true);
+               kOneMaterial);
 
     std::vector<TangentialHistory> expected_history = pairs.history;
     Outputs expected(count);
     PairForceArrays one = expected.arrays(pairs, expected_history);
-    std::size_t touching = 0, unloading = 0, sliding = 0, cleared = 0;
+    std::size_t touching = 0, unloading = 0, sliding = 0, cleared = 0, mixed = 0;
     for (std::size_t e = 0; e < count; ++e) {
         // Entry e as a chunk of one.
         one.owner = pairs.owner.data() + e;
@@ -149,33 +156,58 @@ TEST(PairForceKernel, WrittenOutLoopEqualsTheScalarLoopBitwise) {
         one.axis = {&expected.ax[e], &expected.ay[e], &expected.az[e]};
         PairConductionArrays one_heat = heat;
         one_heat.conductance = &expected.conductance[e];
-        detail::pairForceLoop<true, true>(one, one_heat, table, dt, e, 1);
+        detail::pairForceLoop<kOneMaterial, true>(one, one_heat, table, dt, e, 1);
 
         expectSameEntry(out, history, expected, expected_history, e, "with heat");
         expectSame(out.conductance[e], expected.conductance[e], "conductance", e);
         expectSameEntry(plain, plain_history, expected, expected_history, e, "without heat");
 
         // What the entry exercised: the normal force from the force's part along the normal.
-        const Vec3 d = pairs.position[pairs.owner[e]] - pairs.position[pairs.neighbor[e]];
+        const std::uint32_t i = pairs.owner[e];
+        const std::uint32_t j = pairs.neighbor[e];
+        const Vec3 d = pairs.position[i] - pairs.position[j];
         const Vec3 n = d / norm(d);
         const Vec3 f{expected.fx[e], expected.fy[e], expected.fz[e]};
         if (expected_history[e].overlap > 0.0) {
             ++touching;
             unloading += expected_history[e].overlap < pairs.history[e].overlap;
             cleared += norm2(pairs.history[e].spring_force) == 0.0;
+            mixed += pairs.type[i] != pairs.type[j];
             const double fn = dot(f, n);
-            sliding += std::abs(norm(f - n * fn) - glass.friction * fn) < 1e-9 * fn;
+            const double mu = table(pairs.type[i], pairs.type[j]).friction;
+            sliding += std::abs(norm(f - n * fn) - mu * fn) < 1e-9 * fn;
         }
     }
     std::printf("%zu entries: %zu touching, %zu unloading, %zu sliding, %zu from a cleared "
-                "history\n",
-                count, touching, unloading, sliding, cleared);
+                "history, %zu of two materials\n",
+                count, touching, unloading, sliding, cleared, mixed);
     EXPECT_GT(touching, 60u);
     EXPECT_LT(touching, count - 20); // and some apart
     EXPECT_GT(unloading, 10u);
     EXPECT_GT(sliding, 10u);
     EXPECT_LT(sliding, touching - 20); // and some stick
     EXPECT_GT(cleared, 10u);
+    if (materials > 1) {
+        EXPECT_GT(mixed, 40u);
+        EXPECT_LT(mixed, touching - 40);
+    }
+}
+
+#endif
+
+TEST(PairForceKernel, WrittenOutLoopEqualsTheScalarLoopBitwise) {
+#ifndef TDEM_PAIR_FORCE_AVX512
+    GTEST_SKIP() << "this build has no AVX-512: pairForces runs the loop it would be compared with";
+#else
+    expectWrittenOutLoopEqualsTheScalarLoop<true>(1);
+#endif
+}
+
+TEST(PairForceKernel, WrittenOutLoopEqualsTheScalarLoopBitwiseWithTwoMaterials) {
+#ifndef TDEM_PAIR_FORCE_AVX512
+    GTEST_SKIP() << "this build has no AVX-512: pairForces runs the loop it would be compared with";
+#else
+    expectWrittenOutLoopEqualsTheScalarLoop<false>(2);
 #endif
 }
 
