@@ -233,11 +233,10 @@ void pairForceLoopAvx512(const PairForceArrays& a, const PairConductionArrays& h
         // (Masked, from zeros: the unmasked gather's start value is another of GCC 12's warnings.)
         const __m512d ri = _mm512_mask_i32gather_pd(zero, 0xff, i_index, a.radius, 8);
         const __m512d rj = _mm512_mask_i32gather_pd(zero, 0xff, j_index, a.radius, 8);
-        PairLanes gathered;
+        PairLanes c = single;
         if constexpr (!kOneMaterial) {
-            gathered = gatherPairs<kHeat>(a, heat, table, i, j);
+            c = gatherPairs<kHeat>(a, heat, table, i, j);
         }
-        const PairLanes& c = kOneMaterial ? single : gathered;
 
         const Lanes3 d = minus(gatherVec3(a.position, i), gatherVec3(a.position, j));
         const __m512d distance2 = dot(d, d);
@@ -245,8 +244,7 @@ void pairForceLoopAvx512(const PairForceArrays& a, const PairConductionArrays& h
         const __mmask8 touching = less(distance2, mul(reach, reach));
         const __m512d distance = squareRoot(distance2);
         const __m512d mi = mul(c.density_i, mul(mul(mul(volume, ri), ri), ri));
-        const __m512d mj =
-            mul(kOneMaterial ? c.density_i : c.density_j, mul(mul(mul(volume, rj), rj), rj));
+        const __m512d mj = mul(c.density_j, mul(mul(mul(volume, rj), rj), rj));
         const __m512d mass_sum = add(mi, mj);
         const __m512d distance_reach = mul(distance, reach);
         const __m512d q = _mm512_div_pd(one, mul(distance_reach, mass_sum));
