@@ -51,8 +51,9 @@ int main(int argc, char** argv) {
     tdem::BenchmarkOptions bench_options;
     CLI::App* bench = app.add_subcommand(
         "bench", "DEM steps per second on the paper's dense bed, per size and thread count");
-    bench->add_option("--particles", bench_options.particles,
-                      "bed sizes, e.g. 7500,100000 (default 7500)")
+    bench
+        ->add_option("--particles", bench_options.particles,
+                     "bed sizes, e.g. 7500,100000 (default 7500)")
         ->delimiter(',')
         ->check(CLI::PositiveNumber);
     bench->add_option("--threads", bench_options.threads, "e.g. 1,2 (default: 1 and all)")
@@ -65,9 +66,15 @@ int main(int argc, char** argv) {
     bench->add_option("--bed", bench_options.bed_file,
                       "bed cache, {N} = particle count (default tdem-bench-bed-{N}.csv)");
     bench->add_flag("--heat", bench_options.heat, "couple an explicit heat step every step");
-    bench->add_option("--skin", bench_options.skin,
-                      "Verlet skin [m] (default: 0.01 diameters of the smallest sphere)")
+    bench
+        ->add_option("--skin", bench_options.skin,
+                     "Verlet skin [m] (default: 0.01 diameters of the smallest sphere)")
         ->check(CLI::NonNegativeNumber);
+    bench
+        ->add_option("--materials", bench_options.materials,
+                     "spheres take this many copies of the material in turn: the contact "
+                     "pass's path for several materials, same physics (default 1)")
+        ->check(CLI::Range(1, 1000));
 
     try {
         app.parse(argc, argv);

@@ -2,8 +2,8 @@
 
 #include "tdem/analysis/ContactStatistics.hpp"
 #include "tdem/core/Error.hpp"
-#include "tdem/solver/DemSolver.hpp"
 #include "tdem/solver/ContactConduction.hpp"
+#include "tdem/solver/DemSolver.hpp"
 #include "tdem/workflow/DenseBed.hpp"
 
 #include <algorithm>
@@ -89,7 +89,11 @@ Repeat runOnce(const DenseBed& bed, double dt, const BenchmarkOptions& options) 
     DemSettings settings;
     settings.dt = dt;
     settings.skin = options.skin;
-    DemSolver solver(p, walls, bed.materials, settings);
+    const std::vector<Material> materials(options.materials, bed.materials.front());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p.material[i] = static_cast<std::uint16_t>(i % options.materials);
+    }
+    DemSolver solver(p, walls, materials, settings);
     if (heat) {
         enableBenchHeat(solver);
     }
@@ -99,8 +103,8 @@ Repeat runOnce(const DenseBed& bed, double dt, const BenchmarkOptions& options) 
     Repeat r;
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     r.rebuilds = solver.neighbors().builds() - builds_before;
-    r.entries_per_particle = static_cast<double>(solver.neighbors().pairEntries()) /
-                             static_cast<double>(p.size());
+    r.entries_per_particle =
+        static_cast<double>(solver.neighbors().pairEntries()) / static_cast<double>(p.size());
     r.checksum = stateChecksum(p);
     PairContacts pairs;
     WallContacts wall_contacts;
@@ -133,8 +137,10 @@ std::vector<int> threadCounts(const BenchmarkOptions& options) {
 } // namespace
 
 std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::FILE* out) {
-    if (options.particles.empty() || options.steps == 0 || options.repeats < 1) {
-        throw Error("bench: needs at least one particle count, one step and one repeat");
+    if (options.particles.empty() || options.steps == 0 || options.repeats < 1 ||
+        options.materials < 1) {
+        throw Error("bench: needs at least one particle count, one step, one repeat and one "
+                    "material");
     }
     if (options.particles.size() > 1 && options.bed_file.find("{N}") == std::string::npos) {
         throw Error(fmt::format("bench: with several particle counts the bed file '{}' must "
@@ -155,10 +161,13 @@ std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::
         fmt::print(out,
                    "bed {}: {} spheres, height {:.4f} m, bulk solid fraction {:.4f}, "
                    "contacts/particle {:.3f} (+{:.3f} wall); made in {} steps, {:.1f} s\n"
-                   "dt = {:.6e} s, {} steps, median of {}{}\n",
+                   "dt = {:.6e} s, {} steps, median of {}{}{}\n",
                    path, bed.particles.size(), s.height, s.solid_fraction, s.contacts_per_particle,
                    s.wall_contacts_per_particle, s.steps, s.seconds, dt, options.steps,
-                   options.repeats, options.heat ? ", explicit heat step every step" : "");
+                   options.repeats, options.heat ? ", explicit heat step every step" : "",
+                   options.materials > 1
+                       ? fmt::format(", {} copies of the material in turn", options.materials)
+                       : "");
         fmt::print(out, "{:>10} {:>7} {:>16} {:>12} {:>8} {:>10} {:>12} {:>18} {:>10}\n",
                    "particles", "threads", "particle-steps/s", "contacts/p", "rebuilds", "bytes/p",
                    "KE [J]", "checksum", "entries/p");
@@ -192,11 +201,12 @@ std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::
             r.particle_steps_per_second = static_cast<double>(count) *
                                           static_cast<double>(options.steps) /
                                           seconds[seconds.size() / 2];
-            fmt::print(out,
-                       "{:>10} {:>7} {:>16.4e} {:>12.3f} {:>8} {:>10.0f} {:>12.4e} {:>016x} {:>10.3f}{}\n",
-                       r.particles, r.threads, r.particle_steps_per_second, r.contacts_per_particle,
-                       r.rebuilds, r.bytes_per_particle, r.kinetic_energy, r.checksum,
-                       r.entries_per_particle, r.repeats_agree ? "" : " (repeats differ)");
+            fmt::print(
+                out,
+                "{:>10} {:>7} {:>16.4e} {:>12.3f} {:>8} {:>10.0f} {:>12.4e} {:>016x} {:>10.3f}{}\n",
+                r.particles, r.threads, r.particle_steps_per_second, r.contacts_per_particle,
+                r.rebuilds, r.bytes_per_particle, r.kinetic_energy, r.checksum,
+                r.entries_per_particle, r.repeats_agree ? "" : " (repeats differ)");
             std::fflush(out);
             results.push_back(r);
         }

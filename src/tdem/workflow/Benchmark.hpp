@@ -24,6 +24,10 @@ struct BenchmarkOptions {
     bool heat = false;
     /// Verlet skin [m]; 0: the solver's default (0.01 diameters of the smallest sphere).
     double skin = 0.0;
+    /// The spheres take this many copies of the bed's material in turn: from 2, the contact
+    /// pass's path for several materials (constants looked up per pair), with the same physics,
+    /// so the same checksum.
+    std::size_t materials = 1;
     /// The bed to make (default: the paper's); its count is replaced by each of `particles`.
     DenseBedSpec bed_spec;
 };

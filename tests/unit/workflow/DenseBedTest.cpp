@@ -203,6 +203,31 @@ TEST(Benchmark, ReportsWhatAnIndependentRunOfTheSameStepsGives) {
     }
 }
 
+// Two copies of the material, the spheres alternating: the contact pass looks the constants up
+// per pair (its path for several materials), but the physics is the same, so the run must be
+// too, bit for bit, with heat (the checksum hashes positions and temperatures).
+TEST(Benchmark, TwoCopiesOfTheMaterialRunTheSameStepsBitForBit) {
+    test::TempDir dir("bench-materials");
+    BenchmarkOptions options;
+    options.particles = {20};
+    options.bed_spec.container_radius = 0.006; // a stacked column, as above
+    options.threads = {1};
+    options.steps = 300;
+    options.repeats = 1;
+    options.heat = true;
+    options.bed_file = (dir / "bed-{N}.csv").string();
+    std::FILE* sink = std::tmpfile();
+    const std::vector<BenchmarkResult> one = runBenchmark(options, sink);
+    options.materials = 2;
+    const std::vector<BenchmarkResult> two = runBenchmark(options, sink);
+    std::fclose(sink);
+    ASSERT_EQ(one.size(), 1u);
+    ASSERT_EQ(two.size(), 1u);
+    EXPECT_GT(one[0].contacts_per_particle, 1.0);
+    EXPECT_EQ(two[0].checksum, one[0].checksum);
+    EXPECT_EQ(two[0].kinetic_energy, one[0].kinetic_energy);
+}
+
 TEST(Benchmark, RefusesSeveralSizesSharingOneBedFile) {
     BenchmarkOptions options;
     options.particles = {10, 20};
