@@ -7,16 +7,15 @@ endif()
 
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
 
-# The readers and what they link against, not the whole library: a CI run compiles 20 sources
-# instead of 47. The DEM solver is here for the checkpoint seed, which is written from a solver.
-file(GLOB reader_sources CONFIGURE_DEPENDS
-     ${PROJECT_SOURCE_DIR}/src/tdem/core/*.cpp ${PROJECT_SOURCE_DIR}/src/tdem/io/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/tdem/contact/*.cpp ${PROJECT_SOURCE_DIR}/src/tdem/geometry/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/tdem/neighbor/*.cpp)
-list(APPEND reader_sources
-     ${PROJECT_SOURCE_DIR}/src/tdem/solver/DemSolver.cpp
-     ${PROJECT_SOURCE_DIR}/src/tdem/solver/ContactConduction.cpp
-     ${PROJECT_SOURCE_DIR}/src/tdem/workflow/Insertion.cpp) # the case file's bed-height check
+# The readers and the layers below io/ (ARCHITECTURE.md, "Layers"), not the whole library: no
+# analysis/ and no workflow/. The DEM solver is there for the checkpoint seed, which is written
+# from a solver.
+set(reader_layers core geometry contact neighbor thermal solver config io)
+set(reader_sources)
+foreach(layer IN LISTS reader_layers)
+    file(GLOB layer_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tdem/${layer}/*.cpp)
+    list(APPEND reader_sources ${layer_sources})
+endforeach()
 add_library(tdem_fuzz_readers STATIC ${reader_sources})
 target_include_directories(tdem_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(tdem_fuzz_readers PUBLIC -O1 -g -fno-omit-frame-pointer ${sanitizers}

@@ -24,3 +24,16 @@ endfunction()
 tdem_add_test_suite(unit)
 tdem_add_test_suite(validation)
 tdem_add_test_suite(regression)
+
+# The folders are layers: a source that includes a folder above its own fails this test
+# (ARCHITECTURE.md, "Layers"). The miswired tree proves the check can fail.
+add_test(NAME Architecture.IncludesPointDownTheLayers
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/CheckLayers.cmake)
+add_test(NAME Architecture.AnIncludeUpTheLayersFails
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/architecture/miswired -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/CheckLayers.cmake)
+set_tests_properties(Architecture.IncludesPointDownTheLayers Architecture.AnIncludeUpTheLayersFails
+                     PROPERTIES LABELS unit)
+set_tests_properties(Architecture.AnIncludeUpTheLayersFails PROPERTIES PASS_REGULAR_EXPRESSION
+                     "reaches up from io/ to workflow/")

@@ -1,7 +1,5 @@
 #include "tdem/io/CaseFile.hpp"
 
-#include "tdem/workflow/Insertion.hpp"
-
 #include "tdem/core/Error.hpp"
 #include "tdem/io/Numbers.hpp"
 

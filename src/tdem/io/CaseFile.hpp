@@ -5,7 +5,7 @@
 // unknown sections and keys, wrong types (an integer is accepted where a float is expected, not
 // the reverse), non-finite numbers and non-physical values.
 
-#include "tdem/workflow/CaseConfig.hpp"
+#include "tdem/config/CaseConfig.hpp"
 
 #include <filesystem>
 #include <span>

@@ -7,7 +7,7 @@
 #include "tdem/solver/DemSolver.hpp"
 #include "tdem/solver/HeatSolver.hpp"
 #include "tdem/thermal/ConductanceGraph.hpp"
-#include "tdem/workflow/CaseConfig.hpp"
+#include "tdem/config/CaseConfig.hpp"
 
 #include <cstdint>
 #include <string>

@@ -7,6 +7,7 @@
 #include "tdem/io/ParticleFile.hpp"
 #include "tdem/neighbor/ContactSearch.hpp"
 #include "tdem/solver/DemSolver.hpp"
+#include "tdem/config/CaseConfig.hpp"
 #include "tdem/workflow/Insertion.hpp"
 
 #include <algorithm>

@@ -3,7 +3,7 @@
 #include "tdem/core/Particles.hpp"
 #include "tdem/io/Json.hpp"
 #include "tdem/solver/HeatSettings.hpp"
-#include "tdem/workflow/CaseConfig.hpp"
+#include "tdem/config/CaseConfig.hpp"
 #include "tdem/workflow/Progress.hpp"
 
 #include <filesystem>

@@ -12,14 +12,6 @@
 
 namespace tdem {
 
-double insertionHeight(std::size_t count, double radius, double cylinder_radius,
-                       double solid_fraction) noexcept {
-    const double reach = cylinder_radius - radius;
-    return static_cast<double>(count) * sphereVolume(radius) /
-               (solid_fraction * std::numbers::pi * reach * reach) +
-           2.0 * radius;
-}
-
 void insertRandomSpheres(Particles& particles, std::size_t count, double radius,
                          const InsertionRegion& region, std::uint64_t seed,
                          std::uint16_t material, double temperature) {

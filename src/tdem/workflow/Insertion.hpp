@@ -14,11 +14,6 @@ struct InsertionRegion {
     double z_max = 0.0;           ///< highest sphere centre plus radius [m]
 };
 
-/// Height of a region of the cylinder that holds `count` spheres at `solid_fraction`, counting
-/// only the annulus the centres can reach (radius Rc - R).
-double insertionHeight(std::size_t count, double radius, double cylinder_radius,
-                       double solid_fraction) noexcept;
-
 /// Appends `count` spheres at seeded uniformly random positions in the region, no two
 /// overlapping and none touching the cylinder (random sequential addition: a candidate that
 /// overlaps is redrawn). The same seed gives the same bed. Throws tdem::Error naming the

@@ -57,15 +57,9 @@ Bed makeBed(const CaseConfig& config) {
         bed.particles = readParticleFile(*config.particles.file).particles;
     } else {
         const ParticlesConfig& p = config.particles;
+        // The case reader has checked that the region fits below container.height.
         const double height =
             insertionHeight(p.count, p.radius, container.radius, p.insertion_solid_fraction);
-        if (container.type == ContainerType::Cylinder && height > container.height) {
-            throw Error({config.source.string(), 0, "container.height"},
-                        fmt::format("{} spheres at insertion solid fraction {} need a {:.4g} m "
-                                    "tall region but the container is {:.4g} m: raise "
-                                    "container.height or particles.insertion_solid_fraction",
-                                    p.count, p.insertion_solid_fraction, height, container.height));
-        }
         insertRandomSpheres(bed.particles, p.count, p.radius, {container.radius, 0.0, height},
                             p.seed, 0, config.heat ? config.heat->initial_temperature : 0.0);
     }

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "tdem/workflow/CaseConfig.hpp"
+#include "tdem/config/CaseConfig.hpp"
 
 #include <filesystem>
 

@@ -5,6 +5,7 @@
 #include "tdem/core/Error.hpp"
 #include "tdem/io/AtomicFile.hpp"
 #include "tdem/solver/DemSolver.hpp"
+#include "tdem/config/CaseConfig.hpp"
 #include "tdem/workflow/Insertion.hpp"
 
 #include <cstring>

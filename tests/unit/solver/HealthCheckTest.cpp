@@ -3,6 +3,7 @@
 
 #include "tdem/core/Error.hpp"
 #include "tdem/solver/DemSolver.hpp"
+#include "tdem/config/CaseConfig.hpp"
 #include "tdem/workflow/Insertion.hpp"
 
 #include <cmath>

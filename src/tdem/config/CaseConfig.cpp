@@ -1,4 +1,6 @@
-#include "tdem/workflow/CaseConfig.hpp"
+#include "tdem/config/CaseConfig.hpp"
+
+#include <numbers>
 
 namespace tdem {
 
@@ -10,6 +12,14 @@ double mechanicalTimeStep(const SimulationConfig& simulation, const Material& ma
 
 double neighborSkin(const SimulationConfig& simulation, double max_radius) noexcept {
     return simulation.neighbor_skin ? *simulation.neighbor_skin : 0.02 * max_radius;
+}
+
+double insertionHeight(std::size_t count, double radius, double cylinder_radius,
+                       double solid_fraction) noexcept {
+    const double reach = cylinder_radius - radius;
+    return static_cast<double>(count) * sphereVolume(radius) /
+               (solid_fraction * std::numbers::pi * reach * reach) +
+           2.0 * radius;
 }
 
 } // namespace tdem

@@ -186,4 +186,10 @@ double mechanicalTimeStep(const SimulationConfig& simulation, const Material& ma
 /// DemSettings::max_skin).
 double neighborSkin(const SimulationConfig& simulation, double max_radius) noexcept;
 
+/// Height of a region of the cylinder that holds `count` spheres at `solid_fraction`, counting
+/// only the annulus the centres can reach (radius Rc - R). The case reader refuses a case whose
+/// region does not fit below container.height.
+double insertionHeight(std::size_t count, double radius, double cylinder_radius,
+                       double solid_fraction) noexcept;
+
 } // namespace tdem
