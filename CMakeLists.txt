@@ -58,6 +58,15 @@ target_compile_definitions(tdem_lib PUBLIC TDEM_VERSION="${PROJECT_VERSION}"
 add_executable(tdem ${PROJECT_SOURCE_DIR}/apps/tdem/main.cpp)
 target_link_libraries(tdem PRIVATE tdem::lib CLI11::CLI11 tdem_warnings)
 
+# `cmake --install build/release --prefix PREFIX`: PREFIX/bin/tdem finds its plot script in
+# PREFIX/share/tdem/ (workflow/Plots.cpp: the path from the binary's folder), beside the cases.
+include(GNUInstallDirs)
+file(RELATIVE_PATH data_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/tdem)
+target_compile_definitions(tdem_lib PRIVATE TDEM_DATA_FROM_BIN="${data_from_bin}")
+install(TARGETS tdem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/tools/plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/tdem)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tdem/cases)
+
 if(TDEM_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)

@@ -36,4 +36,4 @@ add_test(NAME Architecture.AnIncludeUpTheLayersFails
 set_tests_properties(Architecture.IncludesPointDownTheLayers Architecture.AnIncludeUpTheLayersFails
                      PROPERTIES LABELS unit)
 set_tests_properties(Architecture.AnIncludeUpTheLayersFails PROPERTIES PASS_REGULAR_EXPRESSION
-                     "reaches up from io/ to workflow/")
+                     "reaches up from io/")

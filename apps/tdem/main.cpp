@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
         command->add_option("-j,--threads", options.threads, "OpenMP threads (default: all)")
             ->check(CLI::PositiveNumber);
         command->add_flag("-q,--quiet", options.quiet, "no progress lines");
+        command->add_flag("--no-plots", options.no_plots, "no PNG plots (output.plots = false)");
     };
     add_run_options(&app);
 

@@ -155,6 +155,9 @@ struct OutputConfig {
     /// Simulated time between frames in the DEM stages [s]; the heat stage writes one frame per
     /// profile time.
     double vtk_interval = 0.01;
+    /// PNG plots beside the CSV files at the end of a run (Debian's python3-matplotlib); the
+    /// command line's --no-plots turns them off too.
+    bool plots = true;
     double progress_interval = 5.0;     ///< wall-clock seconds between progress lines
     double checkpoint_interval = 600.0; ///< wall-clock seconds between checkpoints (--resume)
     std::uint64_t checkpoint_steps = 0; ///< also one every this many DEM steps; 0: by time only

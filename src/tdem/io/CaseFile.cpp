@@ -487,6 +487,7 @@ void readOutput(Section& s, OutputConfig& c) {
     s.read("vtk_interval", c.vtk_interval);
     s.check("vtk_interval", c.vtk_interval > 0.0,
             rangeMessage("an interval > 0 [s]", c.vtk_interval));
+    s.read("plots", c.plots);
     s.read("progress_interval", c.progress_interval);
     s.check("progress_interval", c.progress_interval > 0.0,
             rangeMessage("an interval > 0 [s]", c.progress_interval));

@@ -161,6 +161,7 @@ std::string toToml(const CaseConfig& c) {
     w.string("dir", c.output.dir.string());
     w.boolean("vtk", c.output.vtk);
     w.number("vtk_interval", c.output.vtk_interval);
+    w.boolean("plots", c.output.plots);
     w.number("progress_interval", c.output.progress_interval);
     w.number("checkpoint_interval", c.output.checkpoint_interval);
     w.integer("checkpoint_steps", static_cast<long long>(c.output.checkpoint_steps));

@@ -32,13 +32,16 @@ inline constexpr std::uint32_t kCheckpointVersion = 2;
 /// File name ending that newestValidCheckpoint() looks for.
 inline constexpr std::string_view kCheckpointExtension = ".tdemckpt";
 
+/// A stage's progress as named numbers, e.g. {"start_step", 12000}; order is kept. The stages'
+/// typed progress structs (workflow/stages/) are the only places that spell the names.
+using CheckpointValues = std::vector<std::pair<std::string, double>>;
+
 /// What the pipeline stores beside the solver state.
 struct CheckpointHeader {
-    std::string stage; ///< the stage that was running, e.g. "compress"
-    /// Stage progress, e.g. {"next_target", 3}, {"stage_start_time", 0.12}; order is kept.
-    std::vector<std::pair<std::string, double>> progress;
-    std::string case_toml; ///< the resolved case, so a resume can check it is the same case
-    std::string rng_state; ///< a random generator's state as text, empty if none
+    std::string stage;         ///< the stage that was running, e.g. "compress"
+    CheckpointValues progress; ///< that stage's progress (and coupled heat's books)
+    std::string case_toml;     ///< the resolved case, so a resume can check it is the same case
+    std::string rng_state;     ///< a random generator's state as text, empty if none
 
     /// The value stored under `key`, if any.
     std::optional<double> progressValue(std::string_view key) const;

@@ -2,10 +2,9 @@
 
 #include "tdem/core/Error.hpp"
 
-#include <fmt/core.h>
-
 #include <algorithm>
 #include <cmath>
+#include <fmt/core.h>
 #include <numbers>
 
 namespace tdem {
@@ -75,7 +74,8 @@ CompressResult compress(DemSolver& solver, const CompressSettings& settings, Pro
             if (settings.relax_time > 0.0) {
                 const Vec3 velocity = plate->velocity;
                 plate->velocity = {};
-                solver.run(static_cast<std::uint64_t>(std::ceil(settings.relax_time / solver.dt())));
+                solver.run(
+                    static_cast<std::uint64_t>(std::ceil(settings.relax_time / solver.dt())));
                 plate->velocity = velocity;
             }
             const PlateSample saved = sample();

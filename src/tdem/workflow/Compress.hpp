@@ -11,13 +11,13 @@
 namespace tdem {
 
 struct CompressSettings {
-    double plate_speed = 0.004;             ///< downward plate speed [m/s]
-    std::vector<double> target_pressures;   ///< ascending [Pa]
-    double relax_time = 0.0;                ///< plate held still this long before a save [s]
-    double container_radius = 0.0;          ///< pressure = F / (pi Rc^2) [m]
-    double start_gap = 0.0;                 ///< plate starts this far above the highest sphere [m]
-    std::uint64_t record_interval = 1000;   ///< steps between rows of the plate curve
-    double max_time = 0.0;                  ///< give up after this long (0: no cap) [s]
+    double plate_speed = 0.004;           ///< downward plate speed [m/s]
+    std::vector<double> target_pressures; ///< ascending [Pa]
+    double relax_time = 0.0;              ///< plate held still this long before a save [s]
+    double container_radius = 0.0;        ///< pressure = F / (pi Rc^2) [m]
+    double start_gap = 0.0;               ///< plate starts this far above the highest sphere [m]
+    std::uint64_t record_interval = 1000; ///< steps between rows of the plate curve
+    double max_time = 0.0;                ///< give up after this long (0: no cap) [s]
 };
 
 /// One row of plate.csv.
@@ -30,10 +30,10 @@ struct PlateSample {
 
 /// The state of the stage when a target pressure is reached (after relaxing, if asked).
 struct TargetReached {
-    std::size_t index;        ///< into target_pressures
-    double target_pressure;   ///< [Pa]
-    PlateSample plate;        ///< at the save
-    double height_decrease;   ///< plate travel since it first touched the bed [m]
+    std::size_t index;      ///< into target_pressures
+    double target_pressure; ///< [Pa]
+    PlateSample plate;      ///< at the save
+    double height_decrease; ///< plate travel since it first touched the bed [m]
 };
 
 /// What the stage has done so far; at its end, the result. A checkpoint stores it so that a

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "tdem/config/CaseConfig.hpp"
 #include "tdem/contact/ContactGeometry.hpp"
 #include "tdem/io/Checkpoint.hpp"
 #include "tdem/io/Csv.hpp"
@@ -7,7 +8,6 @@
 #include "tdem/solver/DemSolver.hpp"
 #include "tdem/solver/HeatSolver.hpp"
 #include "tdem/thermal/ConductanceGraph.hpp"
-#include "tdem/config/CaseConfig.hpp"
 
 #include <cstdint>
 #include <string>

@@ -2,12 +2,12 @@
 
 #include "tdem/analysis/BulkRegion.hpp"
 #include "tdem/analysis/ContactStatistics.hpp"
+#include "tdem/config/CaseConfig.hpp"
 #include "tdem/contact/ContactGeometry.hpp"
 #include "tdem/io/AtomicFile.hpp"
 #include "tdem/io/ParticleFile.hpp"
 #include "tdem/neighbor/ContactSearch.hpp"
 #include "tdem/solver/DemSolver.hpp"
-#include "tdem/config/CaseConfig.hpp"
 #include "tdem/workflow/Insertion.hpp"
 
 #include <algorithm>

@@ -1,9 +1,9 @@
 #pragma once
 
+#include "tdem/config/CaseConfig.hpp"
 #include "tdem/core/Particles.hpp"
 #include "tdem/io/Json.hpp"
 #include "tdem/solver/HeatSettings.hpp"
-#include "tdem/config/CaseConfig.hpp"
 #include "tdem/workflow/Progress.hpp"
 
 #include <filesystem>

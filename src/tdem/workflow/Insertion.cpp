@@ -2,9 +2,8 @@
 
 #include "tdem/core/Error.hpp"
 
-#include <fmt/core.h>
-
 #include <cmath>
+#include <fmt/core.h>
 #include <numbers>
 #include <random>
 #include <unordered_map>
@@ -13,8 +12,8 @@
 namespace tdem {
 
 void insertRandomSpheres(Particles& particles, std::size_t count, double radius,
-                         const InsertionRegion& region, std::uint64_t seed,
-                         std::uint16_t material, double temperature) {
+                         const InsertionRegion& region, std::uint64_t seed, std::uint16_t material,
+                         double temperature) {
     const double reach = region.cylinder_radius - radius;
     if (!(radius > 0.0) || reach <= 0.0 || region.z_max - region.z_min < 2.0 * radius) {
         throw Error(fmt::format("insertion: spheres of radius {} m do not fit in the region "
@@ -62,16 +61,17 @@ void insertRandomSpheres(Particles& particles, std::size_t count, double radius,
     std::size_t placed = 0;
     for (std::size_t attempt = 0; placed < count; ++attempt) {
         if (attempt == max_attempts) {
-            throw Error(fmt::format(
-                "insertion: placed only {} of {} spheres after {} attempts; the region "
-                "(height {} m) is too full: make it taller or insert fewer spheres",
-                placed, count, max_attempts, region.z_max - region.z_min));
+            throw Error(
+                fmt::format("insertion: placed only {} of {} spheres after {} attempts; the region "
+                            "(height {} m) is too full: make it taller or insert fewer spheres",
+                            placed, count, max_attempts, region.z_max - region.z_min));
         }
         // Uniform in the disc: r = R sqrt(u).
         const double r = r_max * std::sqrt(unit(rng));
         const double angle = 2.0 * std::numbers::pi * unit(rng);
         const Vec3 x{r * std::cos(angle), r * std::sin(angle),
-                     region.z_min + radius + (region.z_max - region.z_min - 2.0 * radius) * unit(rng)};
+                     region.z_min + radius +
+                         (region.z_max - region.z_min - 2.0 * radius) * unit(rng)};
         if (overlaps(x)) {
             continue;
         }

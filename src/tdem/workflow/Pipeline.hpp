@@ -14,15 +14,13 @@ struct RunOptions {
     /// Continue from the newest valid checkpoint in DIR/checkpoints: finished stages are
     /// skipped, an unfinished settle or simulate stage continues where it was.
     bool resume = false;
+    bool no_plots = false; ///< --no-plots: no PNG plots, whatever output.plots says
 };
 
 /// Runs the stages of a case in order (settle, simulate, compress, heat: those present), writing
-/// DIR/<stage>/... and DIR/summary.json as SPEC section 7 lays out. Throws tdem::Error.
+/// DIR/<stage>/... and DIR/summary.json (docs/models.md, "Output"), then the plots. Throws
+/// tdem::Error.
 void runCase(const CaseConfig& config, const RunOptions& options);
-
-/// PNG plots of every output under `out` (tools/plot.py with Debian's /usr/bin/python3); a
-/// missing interpreter or script gives a note on stderr, not an error.
-void plotOutputs(const std::filesystem::path& out, bool quiet);
 
 /// Derived numbers of a case for `tdem check`: one "name: value" per line.
 std::string describeCase(const CaseConfig& config);

@@ -1,8 +1,7 @@
 #include "tdem/workflow/Progress.hpp"
 
-#include <fmt/core.h>
-
 #include <algorithm>
+#include <fmt/core.h>
 #include <unistd.h>
 
 namespace tdem {
@@ -19,7 +18,8 @@ std::string duration(double seconds) {
 } // namespace
 
 Progress::Progress(bool quiet, double plain_interval_s)
-    : m_quiet(quiet), m_terminal(isatty(STDERR_FILENO) == 1), m_plain_interval_s(plain_interval_s) {}
+    : m_quiet(quiet), m_terminal(isatty(STDERR_FILENO) == 1), m_plain_interval_s(plain_interval_s) {
+}
 
 void Progress::start(std::string stage, double end_time) {
     m_stage = std::move(stage);

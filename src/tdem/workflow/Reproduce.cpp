@@ -9,13 +9,14 @@
 #include "tdem/io/ParticleFile.hpp"
 #include "tdem/thermal/laws/BatchelorOBrien.hpp"
 #include "tdem/thermal/laws/KianiJalali.hpp"
+#include "tdem/workflow/DataFiles.hpp"
 #include "tdem/workflow/HeatStage.hpp"
-
-#include <fmt/core.h>
+#include "tdem/workflow/Plots.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fmt/core.h>
 #include <numbers>
 
 namespace tdem {
@@ -26,8 +27,8 @@ namespace fs = std::filesystem;
 constexpr double kPaperModulus = 5.0e10;
 
 struct BedResult {
-    double pressure = 0.0;       ///< plate pressure at the save [Pa]
-    double paper_bar = 0.0;      ///< the paper's pressure with the same p/E* [bar]
+    double pressure = 0.0;  ///< plate pressure at the save [Pa]
+    double paper_bar = 0.0; ///< the paper's pressure with the same p/E* [bar]
     double plate_z = 0.0;
     double height_decrease = 0.0;
     double solid_fraction = 0.0;
@@ -62,75 +63,52 @@ std::string trend(double at_low, double at_high, double paper_sign) {
     return same ? "the paper's trend"
                 : "the opposite of the paper's trend: in this model every contact conducts "
                   "k ~ kappa a with a growing with load, so a more compressed bed conducts better "
-                  "and relaxes faster (SPEC section 6 leaves this open)";
+                  "and relaxes faster (docs/models.md, \"Analysis\")";
 }
 
 std::string number(double value, const char* format = "{:.4g}") {
     return std::isfinite(value) ? fmt::format(fmt::runtime(format), value) : std::string("n/a");
 }
 
-} // namespace
-
-void reproduceStudy(const std::string& scale, const RunOptions& options) {
-    CaseConfig config;
-    if (scale == "small") {
-        config = defaultCase();
-    } else if (scale == "paper") {
-        config = loadCaseFile(fs::path(TDEM_SOURCE_DIR) / "cases" / "paper.toml");
-    } else {
-        throw Error("reproduce: --scale must be 'small' or 'paper', not '" + scale + "'");
+/// One saved bed's numbers from the run's output, after heating it again for case B.
+BedResult gatherBed(const CaseConfig& case_b, const fs::path& out, double target,
+                    double scale_to_paper, Progress& progress) {
+    BedResult bed;
+    bed.label = fmt::format("p{:g}", target / 1e5);
+    const fs::path saved = out / "compress" / bed.label;
+    const Json summary = readJsonFile(saved / "summary.json");
+    bed.pressure = summary.number("pressure");
+    bed.paper_bar = bed.pressure * scale_to_paper / 1e5;
+    bed.plate_z = summary.number("plate_z");
+    bed.height_decrease = summary.number("height_decrease");
+    bed.solid_fraction = summary.number("solid_fraction");
+    bed.coordination = summary.number("coordination");
+    if (fs::exists(saved / "contacts.csv")) {
+        bed.pdf_peak = pdfPeak(saved / "contacts.csv");
     }
-    if (!config.compress || !config.heat) {
-        throw Error("reproduce: the " + scale + " case needs [compress] and [heat] sections");
-    }
-    RunOptions run = options;
-    if (run.output_dir.empty()) {
-        run.output_dir = fs::path("tdem-out") / ("reproduce-" + scale);
-    }
-    const auto start = std::chrono::steady_clock::now();
-    // Case A (Figs. 6, 7, 9, 10: bottom 500 K, plate 400 K, bed 300 K) runs with the stages.
-    config.heat->bottom_temperature = 500.0;
-    config.heat->top_temperature = 400.0;
-    config.heat->initial_temperature = 300.0;
-    runCase(config, run);
-
-    // Case B (Fig. 8: 500 / 300 / 400 K) on the same saved beds.
-    CaseConfig case_b = config;
-    case_b.heat->top_temperature = 300.0;
-    case_b.heat->initial_temperature = 400.0;
-    Progress progress(options.quiet);
-    const double scale_to_paper = kPaperModulus / config.material.youngs_modulus;
-    std::vector<BedResult> beds;
-    for (const double target : config.compress->target_pressures) {
-        BedResult bed;
-        bed.label = fmt::format("p{:g}", target / 1e5);
-        const fs::path saved = run.output_dir / "compress" / bed.label;
-        const Json summary = readJsonFile(saved / "summary.json");
-        bed.pressure = summary.number("pressure");
-        bed.paper_bar = bed.pressure * scale_to_paper / 1e5;
-        bed.plate_z = summary.number("plate_z");
-        bed.height_decrease = summary.number("height_decrease");
-        bed.solid_fraction = summary.number("solid_fraction");
-        bed.coordination = summary.number("coordination");
-        if (fs::exists(saved / "contacts.csv")) {
-            bed.pdf_peak = pdfPeak(saved / "contacts.csv");
+    heatBed(case_b, readParticleFile(saved / "state.csv").particles, bed.plate_z,
+            out / "heat-case-b" / bed.label, progress);
+    const fs::path heat_dirs[2] = {out / "heat" / bed.label, out / "heat-case-b" / bed.label};
+    for (int c = 0; c < 2; ++c) {
+        const Json heat = readJsonFile(heat_dirs[c] / "summary.json");
+        bed.gamma[c] = heat.number("gamma");
+        bed.tau[c] = heat.number("tau");
+        bed.gamma_rms[c] = heat.number("gamma_rms_residual");
+        if (c == 0) {
+            bed.kappa_eff = heat.number("kappa_eff");
         }
-        heatBed(case_b, readParticleFile(saved / "state.csv").particles, bed.plate_z,
-                run.output_dir / "heat-case-b" / bed.label, progress);
-        const fs::path heat_dirs[2] = {run.output_dir / "heat" / bed.label,
-                                       run.output_dir / "heat-case-b" / bed.label};
-        for (int c = 0; c < 2; ++c) {
-            const Json heat = readJsonFile(heat_dirs[c] / "summary.json");
-            bed.gamma[c] = heat.number("gamma");
-            bed.tau[c] = heat.number("tau");
-            bed.gamma_rms[c] = heat.number("gamma_rms_residual");
-            if (c == 0) {
-                bed.kappa_eff = heat.number("kappa_eff");
-            }
-        }
-        beds.push_back(bed);
     }
+    return bed;
+}
 
+/// Power laws over pressure (Figs. 7, 10), fitted when three or more beds give a value.
+struct StudyFits {
+    std::optional<PowerLawFit> gamma;
+    std::optional<PowerLawFit> tau;
+};
+
+/// study.csv, one row per bed, and the fits over the beds.
+StudyFits writeStudyTable(const std::vector<BedResult>& beds, const fs::path& file) {
     CsvTable study({"pressure_bar", "paper_pressure_bar", "gamma", "tau", "gamma_case_b",
                     "kappa_eff", "solid_fraction", "coordination", "height_decrease"});
     std::vector<double> p_bar;
@@ -149,16 +127,22 @@ void reproduceStudy(const std::string& scale, const RunOptions& options) {
             taus.push_back(b.tau[0]);
         }
     }
-    study.write(run.output_dir / "study.csv");
-    std::optional<PowerLawFit> gamma_fit;
-    std::optional<PowerLawFit> tau_fit;
+    study.write(file);
+    StudyFits fits;
     if (p_bar.size() >= 3) {
-        gamma_fit = fitPowerLaw(p_bar, gammas);
+        fits.gamma = fitPowerLaw(p_bar, gammas);
     }
     if (p_tau.size() >= 3) {
-        tau_fit = fitPowerLaw(p_tau, taus);
+        fits.tau = fitPowerLaw(p_tau, taus);
     }
 
+    return fits;
+}
+
+/// report.md's header and its table of the paper's claims against tdem's numbers.
+std::string reportClaims(const std::string& scale, const CaseConfig& config,
+                         const std::vector<BedResult>& beds, const StudyFits& fits,
+                         double scale_to_paper, double wall_time) {
     // The conductance ratio of the two laws at equal load (Fig. 2): independent of the load.
     const double a_hertz = 1e-4;
     const double k_kj = 1.0 / (2.0 * KianiJalali{}.halfResistance(1.0, std::sqrt(2.0) * a_hertz));
@@ -173,8 +157,6 @@ void reproduceStudy(const std::string& scale, const RunOptions& options) {
         });
     };
     const BedResult& at16 = nearest(16.0);
-    const double wall_time =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     std::string md;
     md += fmt::format("# tdem reproduce --scale {}\n\n", scale);
@@ -188,53 +170,114 @@ void reproduceStudy(const std::string& scale, const RunOptions& options) {
                           scale_to_paper);
     }
     md += "| claim (paper) | paper | tdem | comment |\n|---|---|---|---|\n";
-    md += fmt::format("| k(kiani-jalali) / k(batchelor-obrien), any load (Fig. 2) | 2.066 / 2 = "
-                      "1.033 | {:.4f} | from the two laws' half-resistances with a_g = sqrt(2) a_H |\n",
-                      k_kj / k_bob);
+    md += fmt::format(
+        "| k(kiani-jalali) / k(batchelor-obrien), any load (Fig. 2) | 2.066 / 2 = "
+        "1.033 | {:.4f} | from the two laws' half-resistances with a_g = sqrt(2) a_H |\n",
+        k_kj / k_bob);
     md += fmt::format("| height decrease at 4770 N (16 bar) | 2.9 mm | {} mm at {} paper bar | "
                       "bed height {} mm vs the paper's ~140 mm: compare strains |\n",
-                      number(at16.height_decrease * 1e3, "{:.3g}"), number(at16.paper_bar, "{:.3g}"),
-                      number(at16.plate_z * 1e3, "{:.3g}"));
-    md += fmt::format("| height decrease at 1.184e5 N (405 bar) | 12.1 mm | {} mm at {} paper "
-                      "bar | strain {} (paper 12.1/140 = 0.086) |\n",
-                      number(high.height_decrease * 1e3, "{:.3g}"),
-                      number(high.paper_bar, "{:.3g}"),
-                      number(high.height_decrease / (high.plate_z + high.height_decrease), "{:.3g}"));
+                      number(at16.height_decrease * 1e3, "{:.3g}"),
+                      number(at16.paper_bar, "{:.3g}"), number(at16.plate_z * 1e3, "{:.3g}"));
+    md +=
+        fmt::format("| height decrease at 1.184e5 N (405 bar) | 12.1 mm | {} mm at {} paper "
+                    "bar | strain {} (paper 12.1/140 = 0.086) |\n",
+                    number(high.height_decrease * 1e3, "{:.3g}"), number(high.paper_bar, "{:.3g}"),
+                    number(high.height_decrease / (high.plate_z + high.height_decrease), "{:.3g}"));
     md += fmt::format("| contact-angle PDF peak at 405 bar (Fig. 5) | near pi/3 = 1.047 | {} rad "
                       "| 5 degree bins |\n",
                       number(high.pdf_peak, "{:.3g}"));
     md += fmt::format("| gamma falls with pressure (Fig. 7) | 0.01039 p^-0.2919 + 5.353e-4 | {} "
                       "| gamma from {} (lowest p) to {} (highest p): {} |\n",
-                      gamma_fit ? fmt::format("{:.4g} p^{:.4g} + {:.4g}", gamma_fit->a,
-                                              gamma_fit->b, gamma_fit->c)
-                                : std::string("too few points"),
+                      fits.gamma ? fmt::format("{:.4g} p^{:.4g} + {:.4g}", fits.gamma->a,
+                                               fits.gamma->b, fits.gamma->c)
+                                 : std::string("too few points"),
                       number(low.gamma[0]), number(high.gamma[0]),
                       trend(low.gamma[0], high.gamma[0], -1.0));
-    md += fmt::format("| tau grows with pressure (Fig. 10) | 1.945 p^0.1084 - 1.332 | {} | tau "
-                      "from {} s to {} s: {} |\n",
-                      tau_fit ? fmt::format("{:.4g} p^{:.4g} + {:.4g}", tau_fit->a, tau_fit->b,
-                                            tau_fit->c)
-                              : std::string("too few points"),
-                      number(low.tau[0]), number(high.tau[0]), trend(low.tau[0], high.tau[0], 1.0));
+    md += fmt::format(
+        "| tau grows with pressure (Fig. 10) | 1.945 p^0.1084 - 1.332 | {} | tau "
+        "from {} s to {} s: {} |\n",
+        fits.tau ? fmt::format("{:.4g} p^{:.4g} + {:.4g}", fits.tau->a, fits.tau->b, fits.tau->c)
+                 : std::string("too few points"),
+        number(low.tau[0]), number(high.tau[0]), trend(low.tau[0], high.tau[0], 1.0));
     md += fmt::format("| TDEM profiles follow the analytical 1D solution (Figs. 6, 8) | close | "
                       "rms {} K (case A), {} K (case B) at the highest load | residual of the "
                       "gamma fit over all bins and profile times |\n\n",
                       number(high.gamma_rms[0], "{:.3g}"), number(high.gamma_rms[1], "{:.3g}"));
+    return md;
+}
+
+/// report.md's table of every bed and its closing note.
+std::string reportBeds(const std::vector<BedResult>& beds) {
+    std::string md;
     md += "## Per bed\n\n| bed | p [bar] | paper bar | phi | Z | height decrease [mm] | "
-          "kappa_eff [W/m/K] | gamma A | gamma B | tau A [s] |\n|---|---|---|---|---|---|---|---|---|---|\n";
+          "kappa_eff [W/m/K] | gamma A | gamma B | tau A [s] "
+          "|\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (const BedResult& b : beds) {
         md += fmt::format("| {} | {:.4g} | {:.4g} | {} | {} | {} | {} | {} | {} | {} |\n", b.label,
                           b.pressure / 1e5, b.paper_bar, number(b.solid_fraction, "{:.4f}"),
-                          number(b.coordination, "{:.3f}"), number(b.height_decrease * 1e3, "{:.3f}"),
-                          number(b.kappa_eff), number(b.gamma[0]), number(b.gamma[1]),
-                          number(b.tau[0]));
+                          number(b.coordination, "{:.3f}"),
+                          number(b.height_decrease * 1e3, "{:.3f}"), number(b.kappa_eff),
+                          number(b.gamma[0]), number(b.gamma[1]), number(b.tau[0]));
     }
-    md += "\nThe model's physical time scale is set by C / k (SPEC section 5): with Table 1's "
+    md += "\nThe model's physical time scale is set by C / k (docs/models.md, \"Physical time "
+          "scale\"): with Table 1's "
           "values a bed relaxes over tens of seconds to minutes, not the seconds of the paper's "
           "figures; this report gives what the model produces. Where a value differs from the "
           "paper, the table says so rather than tuning anything.\n";
+    return md;
+}
+
+} // namespace
+
+void reproduceStudy(const std::string& scale, const RunOptions& options) {
+    CaseConfig config;
+    if (scale == "small") {
+        config = defaultCase();
+    } else if (scale == "paper") {
+        const fs::path paper = dataFile("cases/paper.toml", "cases/paper.toml");
+        if (paper.empty()) {
+            throw Error("reproduce: cases/paper.toml is missing beside tdem (share/tdem/cases/) "
+                        "and in the source tree; reinstall tdem");
+        }
+        config = loadCaseFile(paper);
+    } else {
+        throw Error("reproduce: --scale must be 'small' or 'paper', not '" + scale + "'");
+    }
+    if (!config.compress || !config.heat) {
+        throw Error("reproduce: the " + scale + " case needs [compress] and [heat] sections");
+    }
+    RunOptions run = options;
+    run.no_plots = true; // once, below, over both cases and the report
+    if (run.output_dir.empty()) {
+        run.output_dir = fs::path("tdem-out") / ("reproduce-" + scale);
+    }
+    const auto start = std::chrono::steady_clock::now();
+    // Case A (Figs. 6, 7, 9, 10: bottom 500 K, plate 400 K, bed 300 K) runs with the stages.
+    config.heat->bottom_temperature = 500.0;
+    config.heat->top_temperature = 400.0;
+    config.heat->initial_temperature = 300.0;
+    runCase(config, run);
+
+    // Case B (Fig. 8: 500 / 300 / 400 K) on the same saved beds.
+    CaseConfig case_b = config;
+    case_b.heat->top_temperature = 300.0;
+    case_b.heat->initial_temperature = 400.0;
+    Progress progress(options.quiet);
+    const double scale_to_paper = kPaperModulus / config.material.youngs_modulus;
+    std::vector<BedResult> beds;
+    for (const double target : config.compress->target_pressures) {
+        beds.push_back(gatherBed(case_b, run.output_dir, target, scale_to_paper, progress));
+    }
+
+    const StudyFits fits = writeStudyTable(beds, run.output_dir / "study.csv");
+    const double wall_time =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::string md =
+        reportClaims(scale, config, beds, fits, scale_to_paper, wall_time) + reportBeds(beds);
     writeFileAtomic(run.output_dir / "report.md", md);
-    plotOutputs(run.output_dir, options.quiet);
+    if (config.output.plots && !options.no_plots) {
+        plotOutputs(run.output_dir, options.quiet);
+    }
 }
 
 } // namespace tdem

@@ -13,8 +13,8 @@ namespace tdem {
 struct SettleSettings {
     double max_time = 1.0;                     ///< stop after this much simulated time [s]
     double kinetic_energy_per_particle = 1e-9; ///< settled below this mean kinetic energy [J]
-    double min_time = 0.0;                     ///< no check before this time: spheres start at rest [s]
-    std::uint64_t check_interval = 1000;       ///< steps between checks
+    double min_time = 0.0;               ///< no check before this time: spheres start at rest [s]
+    std::uint64_t check_interval = 1000; ///< steps between checks
 };
 
 struct SettleResult {

@@ -1,0 +1,64 @@
+#include "tdem/workflow/Bed.hpp"
+
+#include "tdem/core/Error.hpp"
+#include "tdem/io/ParticleFile.hpp"
+#include "tdem/workflow/Insertion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/core.h>
+
+namespace tdem {
+
+Bed makeBed(const CaseConfig& config) {
+    Bed bed;
+    bed.materials = {config.material, config.wall_material.value_or(config.material)};
+    const ContainerConfig& container = config.container;
+    if (config.particles.file) {
+        bed.particles = readParticleFile(*config.particles.file).particles;
+    } else {
+        const ParticlesConfig& p = config.particles;
+        const double height =
+            insertionHeight(p.count, p.radius, container.radius, p.insertion_solid_fraction);
+        insertRandomSpheres(bed.particles, p.count, p.radius, {container.radius, 0.0, height},
+                            p.seed, 0, config.heat ? config.heat->initial_temperature : 0.0);
+    }
+    if (container.type == ContainerType::Cylinder) {
+        bed.walls =
+            cylinderContainer(container.radius, container.plate_z.value_or(container.height), 1);
+    }
+    return bed;
+}
+
+DemSolver makeSolver(const CaseConfig& config, Bed& bed) {
+    const auto [min_r, max_r] =
+        std::minmax_element(bed.particles.radius.begin(), bed.particles.radius.end());
+    DemSettings settings;
+    settings.gravity = config.simulation.gravity;
+    settings.dt = mechanicalTimeStep(config.simulation, config.material, *min_r);
+    settings.skin = neighborSkin(config.simulation, *max_r);
+    // A chosen skin is kept; the default grows up to a radius while spheres fall fast.
+    settings.max_skin = config.simulation.neighbor_skin ? settings.skin : *max_r;
+    return DemSolver(bed.particles, bed.walls, bed.materials, settings);
+}
+
+std::uint64_t stepsFor(double duration, double dt, const CaseConfig& config, std::string_view key) {
+    constexpr double kMostSteps = 1e11; // weeks even for a small bed
+    const double steps = duration / dt;
+    if (!(steps <= kMostSteps)) {
+        throw Error({config.source.string(), 0, std::string(key)},
+                    fmt::format("{:.4g} s is {:.3g} mechanical steps of dt = {:.3g} s, more than "
+                                "any run can take ({:.0e}); dt comes from the smallest radius "
+                                "and the material: check the radii (particles.radius or the "
+                                "bed file) and material.youngs_modulus",
+                                duration, steps, dt, kMostSteps));
+    }
+    return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(steps)));
+}
+
+double plateHeight(const Walls& walls) {
+    const auto plate = walls.find("plate");
+    return plate ? std::get<PlaneWall>(walls.walls[*plate].shape).point.z : 0.0;
+}
+
+} // namespace tdem

@@ -1,0 +1,37 @@
+#pragma once
+
+#include "tdem/config/CaseConfig.hpp"
+#include "tdem/core/Material.hpp"
+#include "tdem/core/Particles.hpp"
+#include "tdem/geometry/Wall.hpp"
+#include "tdem/solver/DemSolver.hpp"
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+namespace tdem {
+
+/// Everything a run holds: the bed, its container, materials (0: particles, 1: walls).
+struct Bed {
+    Particles particles;
+    Walls walls;
+    std::vector<Material> materials;
+};
+
+/// The case's bed: read from particles.file, or inserted at random in the cylinder's lowest
+/// part (the case reader has checked that it fits), with the container's walls.
+Bed makeBed(const CaseConfig& config);
+
+/// A DEM solver over `bed` with the case's step, gravity and skin.
+DemSolver makeSolver(const CaseConfig& config, Bed& bed);
+
+/// Mechanical steps in `duration` (at least one). More than any run could take means the step
+/// is far too small, a radius or modulus far off: a tdem::Error naming `key`, before a run that
+/// would never end.
+std::uint64_t stepsFor(double duration, double dt, const CaseConfig& config, std::string_view key);
+
+/// Height of the wall called "plate" [m], 0 without one.
+double plateHeight(const Walls& walls);
+
+} // namespace tdem

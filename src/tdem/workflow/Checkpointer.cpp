@@ -1,0 +1,86 @@
+#include "tdem/workflow/Checkpointer.hpp"
+
+#include "tdem/core/Error.hpp"
+
+#include <fmt/core.h>
+
+namespace tdem {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+constexpr std::string_view kDone = "done";
+constexpr std::size_t kKeep = 2; // a newest file damaged later still leaves one to resume
+} // namespace
+
+Checkpointer::Checkpointer(fs::path folder, std::string case_toml, const OutputConfig& output,
+                           const DemSolver& solver)
+    : m_folder(std::move(folder)), m_case_toml(std::move(case_toml)),
+      m_interval_s(output.checkpoint_interval), m_every_steps(output.checkpoint_steps),
+      m_solver(solver), m_last_time(Clock::now()), m_last_step(solver.stepCount()) {}
+
+CheckpointHeader Checkpointer::resume(DemSolver& solver) {
+    const auto file =
+        newestValidCheckpoint(m_folder, [](const fs::path& skipped, const std::string& why) {
+            fmt::print(stderr, "tdem: skipping checkpoint {}: {}\n", skipped.string(), why);
+        });
+    if (!file) {
+        throw Error(fmt::format("--resume: no valid checkpoint in {}; run without --resume to "
+                                "start afresh",
+                                m_folder.string()));
+    }
+    if (readCheckpointHeader(*file).case_toml != m_case_toml) {
+        throw Error(fmt::format("--resume: the case has changed since {} was written; run the "
+                                "original case, or start afresh without --resume",
+                                file->string()));
+    }
+    CheckpointHeader header = restoreCheckpoint(*file, solver);
+    fmt::print(stderr, "tdem: resuming from {} (stage {} {}, step {}, t = {:.6g} s)\n",
+               file->string(), header.stage, stageFinished(header) ? "finished" : "unfinished",
+               solver.stepCount(), solver.time());
+    m_last_step = solver.stepCount();
+    return header;
+}
+
+void Checkpointer::addContributor(Contributor contributor) {
+    m_contributors.push_back(std::move(contributor));
+}
+
+bool Checkpointer::due() const {
+    const double since = std::chrono::duration<double>(Clock::now() - m_last_time).count();
+    return since >= m_interval_s ||
+           (m_every_steps > 0 && m_solver.stepCount() - m_last_step >= m_every_steps);
+}
+
+void Checkpointer::safePoint(std::string_view stage,
+                             const std::function<CheckpointValues()>& progress, bool now) {
+    checkHealth(m_solver, m_solver.walls(), m_limits);
+    if (now || due()) {
+        write(stage, progress());
+    }
+}
+
+void Checkpointer::write(std::string_view stage, CheckpointValues progress) {
+    for (const Contributor& contributor : m_contributors) {
+        contributor(progress);
+    }
+    fs::create_directories(m_folder);
+    writeCheckpoint(checkpointPath(m_folder, m_solver.stepCount()),
+                    CheckpointHeader{std::string(stage), std::move(progress), m_case_toml, ""},
+                    m_solver);
+    pruneCheckpoints(m_folder, kKeep);
+    m_last_time = Clock::now();
+    m_last_step = m_solver.stepCount();
+}
+
+void Checkpointer::finished(std::string_view stage, CheckpointValues progress) {
+    progress.emplace_back(kDone, 1.0);
+    write(stage, std::move(progress));
+}
+
+bool stageFinished(const CheckpointHeader& header) {
+    return header.progressValue(kDone).value_or(0.0) != 0.0;
+}
+
+} // namespace tdem

@@ -1,0 +1,64 @@
+#pragma once
+
+#include "tdem/config/CaseConfig.hpp"
+#include "tdem/io/Checkpoint.hpp"
+#include "tdem/solver/DemSolver.hpp"
+#include "tdem/solver/HealthCheck.hpp"
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace tdem {
+
+/// Owns when and how a run's checkpoints are written (DIR/checkpoints/, the newest two kept) and
+/// how a run resumes from them. Stages call safePoint() between steps: the blow-up check, then a
+/// checkpoint once output.checkpoint_interval wall seconds or output.checkpoint_steps steps have
+/// passed; and finished() at their end. A run that blows up stops with the cause and keeps its
+/// last good checkpoint.
+class Checkpointer {
+public:
+    /// Adds what it keeps beside a stage's progress to every checkpoint (coupled heat's books).
+    using Contributor = std::function<void(CheckpointValues&)>;
+
+    Checkpointer(std::filesystem::path folder, std::string case_toml, const OutputConfig& output,
+                 const DemSolver& solver);
+
+    /// Restores `solver` from the newest valid checkpoint (skipping damaged ones with a note on
+    /// stderr) and returns its header. tdem::Error when there is none or the case has changed.
+    CheckpointHeader resume(DemSolver& solver);
+
+    void addContributor(Contributor contributor);
+
+    /// The blow-up check; then, when one is due or `now`, a checkpoint of `stage` with
+    /// `progress()` (called only then: it may write the files the checkpoint refers to).
+    void safePoint(std::string_view stage, const std::function<CheckpointValues()>& progress,
+                   bool now = false);
+    /// A checkpoint whether or not one is due.
+    void write(std::string_view stage, CheckpointValues progress);
+    /// The stage's last checkpoint: its progress and "done", so a resumed run skips it.
+    void finished(std::string_view stage, CheckpointValues progress = {});
+
+private:
+    bool due() const;
+
+    std::filesystem::path m_folder;
+    std::string m_case_toml;
+    double m_interval_s;
+    std::uint64_t m_every_steps;
+    const DemSolver& m_solver;
+    HealthLimits m_limits;
+    std::vector<Contributor> m_contributors;
+    std::chrono::steady_clock::time_point m_last_time;
+    std::uint64_t m_last_step;
+};
+
+/// Whether a checkpoint's stage had finished (Checkpointer::finished wrote it).
+bool stageFinished(const CheckpointHeader& header);
+
+} // namespace tdem

@@ -1,0 +1,40 @@
+#pragma once
+
+#include "tdem/config/CaseConfig.hpp"
+#include "tdem/core/Particles.hpp"
+#include "tdem/solver/DemSolver.hpp"
+#include "tdem/workflow/Bed.hpp"
+#include "tdem/workflow/Checkpointer.hpp"
+#include "tdem/workflow/CoupledHeat.hpp"
+#include "tdem/workflow/Progress.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tdem {
+
+/// A bed the static heat stage works on: a compressed bed, or the bed as the DEM left it.
+struct SavedBed {
+    std::string label; ///< its folder under DIR/heat/ ("p16" for 16 bar; "" for the only bed)
+    Particles particles;
+    double plate_z; ///< the plate's height when it was saved [m]
+};
+
+/// What the stages of one run share: the case, the output folder, the bed and its solver, the
+/// checkpointer, and what one stage hands to a later one.
+struct RunContext {
+    const CaseConfig& config;
+    const std::filesystem::path& out;
+    Bed& bed;
+    DemSolver& solver;
+    Progress& progress;
+    Checkpointer& checkpointer;
+    /// [heat] coupled = true: heat advanced inside the DEM stages (the heat stage attaches it).
+    std::optional<CoupledHeat> coupled;
+    /// Beds saved by the compress stage for the static heat stage, in target order.
+    std::vector<SavedBed> saved_beds;
+};
+
+} // namespace tdem

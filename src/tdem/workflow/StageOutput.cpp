@@ -1,0 +1,74 @@
+#include "tdem/workflow/StageOutput.hpp"
+
+#include "tdem/analysis/BulkRegion.hpp"
+#include "tdem/analysis/ContactStatistics.hpp"
+#include "tdem/io/Csv.hpp"
+#include "tdem/io/ParticleFile.hpp"
+
+#include <algorithm>
+#include <fmt/core.h>
+
+namespace tdem {
+
+StageOutput::StageOutput(std::filesystem::path dir, bool vtk) : m_dir(std::move(dir)) {
+    std::filesystem::create_directories(m_dir);
+    if (vtk) {
+        m_vtk.emplace(m_dir, "frames");
+    }
+}
+
+void StageOutput::frame(const Particles& particles, double time) {
+    if (m_vtk) {
+        m_vtk->append(particles, time);
+    }
+}
+
+void StageOutput::save(const DemSolver& solver, const Json& summary) const {
+    writeParticlesCsv(m_dir / "state.csv", solver.particles());
+    PairContacts pairs;
+    WallContacts wall_contacts;
+    solver.contacts(pairs, wall_contacts);
+    if (pairs.size() > 0) {
+        const AngleHistogram pdf = contactAnglePdf(pairs, 18); // 5 degree bins
+        CsvTable table({"phi", "pdf"});
+        for (std::size_t k = 0; k < pdf.centre.size(); ++k) {
+            table.addRow({pdf.centre[k], pdf.pdf[k]});
+        }
+        table.write(m_dir / "contacts.csv");
+    }
+    writeJsonFile(m_dir / "summary.json", summary);
+}
+
+Json packingSummary(const CaseConfig& config, const DemSolver& solver) {
+    const Particles& p = solver.particles();
+    double top = 0.0;
+    double max_radius = 0.0;
+    for (std::size_t i = 0; i < p.localCount(); ++i) {
+        top = std::max(top, p.position[i].z + p.radius[i]);
+        max_radius = std::max(max_radius, p.radius[i]);
+    }
+    PairContacts pairs;
+    WallContacts wall_contacts;
+    solver.contacts(pairs, wall_contacts);
+    Json summary = Json::object();
+    summary["particles"] = p.localCount();
+    summary["contacts"] = pairs.size();
+    summary["wall_contacts"] = wall_contacts.size();
+    summary["bed_top"] = top;
+    summary["max_relative_overlap"] = solver.maxRelativeOverlap();
+    if (config.container.type == ContainerType::Cylinder) {
+        const BulkRegion bulk{0.0, top, 0.0, 0.0, config.container.radius, 2.0 * max_radius};
+        if (bulk.volume() > 0.0) {
+            summary["solid_fraction"] = bulkSolidFraction(p, bulk);
+            summary["coordination"] = meanCoordination(p, pairs, bulk);
+        }
+    }
+    summary["coordination_all"] = meanCoordination(p.localCount(), pairs);
+    return summary;
+}
+
+std::string pressureLabel(double pascal) {
+    return fmt::format("p{:g}", pascal / 1e5);
+}
+
+} // namespace tdem

@@ -1,0 +1,60 @@
+#include "tdem/workflow/stages/SettleStage.hpp"
+
+#include "tdem/workflow/StageOutput.hpp"
+
+#include <chrono>
+
+namespace tdem {
+
+CheckpointValues SettleProgress::toCheckpoint() const {
+    return {{"start_time", start.time}, {"start_step", static_cast<double>(start.step)}};
+}
+
+SettleProgress SettleProgress::fromCheckpoint(const CheckpointHeader& header) {
+    return {{header.progressValue("start_time").value_or(0.0),
+             static_cast<std::uint64_t>(header.progressValue("start_step").value_or(0.0))}};
+}
+
+SettleStage::SettleStage(const CaseConfig& config, double dt)
+    : m_settings{config.settle->max_time, config.settle->kinetic_energy_per_particle,
+                 config.settle->min_time,
+                 stepsFor(config.settle->check_interval, dt, config, "settle.check_interval")},
+      m_frame_every(stepsFor(config.output.vtk_interval, dt, config, "output.vtk_interval")) {
+    stepsFor(config.settle->max_time, dt, config, "settle.max_time");
+}
+
+Json SettleStage::run(RunContext& context, const CheckpointHeader* resumed) {
+    const auto start = std::chrono::steady_clock::now();
+    DemSolver& solver = context.solver;
+    StageOutput output(context.out / name(), context.config.output.vtk);
+    std::optional<SettleStart> from;
+    if (resumed) {
+        from = SettleProgress::fromCheckpoint(*resumed).start;
+    }
+    std::uint64_t last_frame = 0;
+    const SettleResult result = settle(
+        solver, m_settings, context.progress,
+        [&](const SettleStart& began) {
+            if (solver.stepCount() - last_frame >= m_frame_every) {
+                output.frame(context.bed.particles, solver.time());
+                last_frame = solver.stepCount();
+            }
+            context.checkpointer.safePoint(name(),
+                                           [&] { return SettleProgress{began}.toCheckpoint(); });
+        },
+        from);
+    output.frame(context.bed.particles, solver.time());
+    Json summary = packingSummary(context.config, solver);
+    summary["ended_by"] = result.endedBy();
+    summary["settled"] = result.settled;
+    summary["time"] = result.time;
+    summary["steps"] = result.steps;
+    summary["kinetic_energy_per_particle"] = result.kinetic_energy_per_particle;
+    summary["wall_time_s"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    output.save(solver, summary);
+    context.checkpointer.finished(name());
+    return summary;
+}
+
+} // namespace tdem

@@ -1,0 +1,54 @@
+#include "tdem/workflow/stages/SimulateStage.hpp"
+
+#include "tdem/workflow/StageOutput.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <fmt/core.h>
+
+namespace tdem {
+
+CheckpointValues SimulateProgress::toCheckpoint() const {
+    return {{"start_step", static_cast<double>(start_step)}};
+}
+
+SimulateProgress SimulateProgress::fromCheckpoint(const CheckpointHeader& header) {
+    return {static_cast<std::uint64_t>(header.progressValue("start_step").value_or(0.0))};
+}
+
+SimulateStage::SimulateStage(const CaseConfig& config, double dt)
+    : m_steps(stepsFor(config.simulate->duration, dt, config, "simulate.duration")) {}
+
+Json SimulateStage::run(RunContext& context, const CheckpointHeader* resumed) {
+    const auto start = std::chrono::steady_clock::now();
+    DemSolver& solver = context.solver;
+    Particles& particles = context.bed.particles;
+    StageOutput output(context.out / name(), context.config.output.vtk);
+    const std::uint64_t chunk = std::max<std::uint64_t>(1, m_steps / 100);
+    const SimulateProgress began =
+        resumed ? SimulateProgress::fromCheckpoint(*resumed) : SimulateProgress{solver.stepCount()};
+    context.progress.start("simulate", context.config.simulate->duration);
+    for (std::uint64_t done = solver.stepCount() - began.start_step; done < m_steps;) {
+        const std::uint64_t now = std::min(chunk, m_steps - done);
+        solver.run(now);
+        done += now;
+        context.progress.update(solver.time(), solver.stepCount(),
+                                static_cast<double>(done) / static_cast<double>(m_steps));
+        if (done < m_steps) {
+            context.checkpointer.safePoint(name(), [&] { return began.toCheckpoint(); });
+        }
+    }
+    context.progress.finish(fmt::format("{} steps", m_steps));
+    output.frame(particles, solver.time());
+    Json summary = packingSummary(context.config, solver);
+    summary["time"] = solver.time();
+    summary["kinetic_energy_per_particle"] =
+        particles.kineticEnergy() / static_cast<double>(particles.localCount());
+    summary["wall_time_s"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    output.save(solver, summary);
+    context.checkpointer.finished(name());
+    return summary;
+}
+
+} // namespace tdem
