@@ -8,7 +8,8 @@
 
 namespace tdem {
 
-/// Constants of one material pair, mixed once at set-up (SPEC section 3).
+/// Constants of one material pair, mixed once at set-up (docs/models.md, "Material-pair
+/// constants").
 struct ContactParameters {
     double effective_modulus = 0.0;       ///< E*: 1/E* = (1-s_i^2)/E_i + (1-s_j^2)/E_j [Pa]
     double effective_shear_modulus = 0.0; ///< G*: 1/G* = 2(2-s_i)(1+s_i)/E_i + ... [Pa]

@@ -4,8 +4,8 @@
 
 namespace tdem {
 
-/// A solid's properties, SI units (SPEC section 2). Defaults are the paper's Table 1 glass-like
-/// particles.
+/// A solid's properties, SI units (docs/models.md, "Particles and materials"). Defaults are the
+/// paper's Table 1 glass-like particles.
 struct Material {
     double density = 2500.0;        ///< rho [kg/m^3]
     double youngs_modulus = 5.0e10; ///< E [Pa]

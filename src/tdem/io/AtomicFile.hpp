@@ -1,9 +1,9 @@
 #pragma once
 
-// Files tdem writes are complete or absent (SPEC section 7): the text goes to `name.tmp-<pid>` in
-// the same folder, is flushed to disk (fsync) and closed, and only then renamed over `name`. A
-// killed run or a failed write therefore never leaves a half-written file, and an earlier file of
-// the same name stays intact until the new one is whole.
+// Files tdem writes are complete or absent (docs/models.md, "Output layout"): the text goes to
+// `name.tmp-<pid>` in the same folder, is flushed to disk (fsync) and closed, and only then renamed
+// over `name`. A killed run or a failed write therefore never leaves a half-written file, and an
+// earlier file of the same name stays intact until the new one is whole.
 
 #include <filesystem>
 #include <functional>

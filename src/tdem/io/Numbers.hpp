@@ -1,7 +1,8 @@
 #pragma once
 
 // Number <-> text for every text file tdem writes or reads. Written numbers round-trip exactly
-// (SPEC section 7: contact overlaps of 1e-8 m on positions of 1e-1 m need all 17 digits).
+// (docs/models.md, "Output layout": contact overlaps of 1e-8 m on positions of 1e-1 m need all 17
+// digits).
 
 #include <optional>
 #include <string>

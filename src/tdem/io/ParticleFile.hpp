@@ -1,8 +1,8 @@
 #pragma once
 
-// Beds in and out as text (SPEC section 7), so beds from LIGGGHTS, LAMMPS, Yade or a spreadsheet
-// can enter tdem, and tdem's beds can leave it. Every number is written with 17 significant
-// digits, so a bed read back is bit-identical (its contacts survive).
+// Beds in and out as text (docs/case-file.md, "Particle files"), so beds from LIGGGHTS, LAMMPS,
+// Yade or a spreadsheet can enter tdem, and tdem's beds can leave it. Every number is written with
+// 17 significant digits, so a bed read back is bit-identical (its contacts survive).
 //
 // CSV: a header line naming the columns, any order, comma-separated; `x,y,z,radius` required;
 // optional `id`, `vx,vy,vz` (all three), `wx,wy,wz` (all three), `temperature`. Lines starting with

@@ -14,8 +14,8 @@ namespace tdem {
 /// Heat conduction advanced inside the DEM's contact pass (DemSolver::enableConduction): every
 /// `every_n_steps` mechanical steps one explicit Euler step of length every_n_steps * dt through
 /// the contacts of that step, T_i += dt (sum_j k_ij (T_j - T_i) + sum_w k_iw (T_w - T_i) + s_i)
-/// / C_i, with the conductances of SPEC section 5 (pairs k_ij = 1 / (r_i(a) + r_j(a)),
-/// isothermal walls k_iw = 1 / r_i(a), adiabatic walls nothing).
+/// / C_i, with the conductances of docs/models.md, "Conductance laws" (pairs
+/// k_ij = 1 / (r_i(a) + r_j(a)), isothermal walls k_iw = 1 / r_i(a), adiabatic walls nothing).
 ///
 /// This is the static path's arithmetic (ConductanceGraph + explicit HeatSolver) without building
 /// a graph: the pair loop that computes a contact's force also computes its conductance, and the

@@ -65,7 +65,8 @@ struct DemSettings {
 /// The Rayleigh time of the smallest, fastest particle: min over particles of t_R(R, material).
 double rayleighTime(const Particles& particles, std::span<const Material> materials);
 
-/// Hertz-Mindlin DEM of spheres with walls, integrated by velocity Verlet (SPEC section 3).
+/// Hertz-Mindlin DEM of spheres with walls, integrated by velocity Verlet (docs/models.md, "Contact
+/// mechanics").
 ///
 /// One step, top to bottom:
 ///   1. v += dt/2 a, w += dt/2 alpha           (half kick with the forces of the last step)

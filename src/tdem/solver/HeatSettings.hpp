@@ -10,7 +10,8 @@
 
 namespace tdem {
 
-/// The time integrators of the particle energy equation C dT/dt = -K T + b (SPEC section 5).
+/// The time integrators of the particle energy equation C dT/dt = -K T + b (docs/models.md, "Energy
+/// equation" and "Solvers").
 ///   explicit_euler:  forward Euler, rates at T^n; stable and monotone below
 ///                    explicitStableTimeStep() (first order).
 ///   backward_euler:  rates at T^{n+1}, one sparse SPD solve per step, any dt (first order).

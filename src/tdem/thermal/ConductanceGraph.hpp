@@ -14,8 +14,8 @@ namespace tdem {
 
 /// The thermal boundary of one wall (indexed like Walls::walls). An adiabatic wall conducts
 /// nothing; an isothermal wall holds `temperature` and conducts k_iw = 1 / r_i through each
-/// contact, the wall itself offering no resistance (SPEC section 5, so the wall's material does
-/// not enter).
+/// contact, the wall itself offering no resistance (docs/models.md, "Conductance laws"; so the
+/// wall's material does not enter).
 struct WallThermalCondition {
     bool isothermal = false;
     double temperature = 0.0; ///< [K], used when isothermal

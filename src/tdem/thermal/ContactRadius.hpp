@@ -8,7 +8,7 @@
 namespace tdem {
 
 /// How the contact radius a follows from the overlap delta and the effective radius R*
-/// (R* = R_i R_j / (R_i + R_j) for a pair, R_i for a wall), SPEC section 5:
+/// (R* = R_i R_j / (R_i + R_j) for a pair, R_i for a wall); docs/models.md, "Contact radius":
 ///   geometric: a = sqrt(2 R* delta), the chord of the overlapping caps (the paper's
 ///              R_P dphi = sqrt(R_P delta) for equal spheres, Eq. 38; the sphere-plane cap);
 ///   hertz:     a = sqrt(R* delta) = (3 F_n R* / (4 E*))^(1/3), the static Hertz contact circle.

@@ -13,12 +13,12 @@ namespace tdem {
 /// The solver choices of a [heat] section (law with its parameter, contact radius, method).
 HeatSettings heatSettings(const HeatConfig& heat);
 
-/// Heats one static bed (SPEC sections 5 and 6): bottom wall and plate isothermal, side
-/// adiabatic, particles at the initial temperature. Solves the steady network first (kappa_eff,
-/// T_steady), then, unless the solver is "steady", integrates in time and records the binned
-/// profile at the profile times, the mid-height probe and the heat books. Fits gamma and tau.
-/// Writes into `dir`: state.csv (final temperatures), profile.csv, probe.csv, heat.csv,
-/// summary.json; returns the summary.
+/// Heats one static bed (docs/models.md, "heat" under "Stages", and "Analysis"): bottom wall and
+/// plate isothermal, side adiabatic, particles at the initial temperature. Solves the steady
+/// network first (kappa_eff, T_steady), then, unless the solver is "steady", integrates in time and
+/// records the binned profile at the profile times, the mid-height probe and the heat books. Fits
+/// gamma and tau. Writes into `dir`: state.csv (final temperatures), profile.csv, probe.csv,
+/// heat.csv, summary.json; returns the summary.
 Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
              const std::filesystem::path& dir, Progress& progress);
 

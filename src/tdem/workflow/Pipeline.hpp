@@ -17,7 +17,8 @@ struct RunOptions {
 };
 
 /// Runs the stages of a case in order (settle, simulate, compress, heat: those present), writing
-/// DIR/<stage>/... and DIR/summary.json as SPEC section 7 lays out. Throws tdem::Error.
+/// DIR/<stage>/... and DIR/summary.json as docs/models.md, "Output layout" lays out. Throws
+/// tdem::Error.
 void runCase(const CaseConfig& config, const RunOptions& options);
 
 /// PNG plots of every output under `out` (tools/plot.py with Debian's /usr/bin/python3); a

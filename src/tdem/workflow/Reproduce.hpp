@@ -7,12 +7,12 @@
 
 namespace tdem {
 
-/// `tdem reproduce`: the paper's study in one command (SPEC sections 4-6). Packs and compresses
-/// the bed of the chosen scale ("small": the built-in default case, E and pressures scaled by
-/// 1/10; "paper": cases/paper.toml), heats every compressed bed with both of the paper's thermal
-/// cases (500/400/300 K and 500/300/400 K: bottom/top/initial), fits gamma(p) and tau(p), plots,
-/// and writes DIR/study.csv, DIR/summary.json and DIR/report.md with each claim of the paper
-/// beside the value found.
+/// `tdem reproduce`: the paper's study in one command (docs/models.md, "Stages" and "Analysis").
+/// Packs and compresses the bed of the chosen scale ("small": the built-in default case, E and
+/// pressures scaled by 1/10; "paper": cases/paper.toml), heats every compressed bed with both of
+/// the paper's thermal cases (500/400/300 K and 500/300/400 K: bottom/top/initial), fits gamma(p)
+/// and tau(p), plots, and writes DIR/study.csv, DIR/summary.json and DIR/report.md with each claim
+/// of the paper beside the value found.
 void reproduceStudy(const std::string& scale, const RunOptions& options);
 
 } // namespace tdem

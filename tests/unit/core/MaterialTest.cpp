@@ -23,7 +23,8 @@ TEST(Particles, DerivedMassInertiaAndHeatCapacity) {
     const double mass = 2500.0 * 4.0 / 3.0 * 3.14159265358979323846 * 8e-9;
     EXPECT_DOUBLE_EQ(p.massOf(0), mass);
     EXPECT_DOUBLE_EQ(1.0 / p.inv_inertia[0], 0.4 * mass * 4e-6);
-    EXPECT_DOUBLE_EQ(p.heatCapacityOf(0), 900.0 * mass); // ~0.0754 J/K, as SPEC section 5 says
+    // ~0.0754 J/K (docs/models.md, "Particles and materials").
+    EXPECT_DOUBLE_EQ(p.heatCapacityOf(0), 900.0 * mass);
 }
 
 TEST(Particles, PermuteMovesEveryArray) {

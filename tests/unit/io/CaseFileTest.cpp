@@ -14,7 +14,7 @@ const std::filesystem::path source_dir = TDEM_SOURCE_DIR;
 
 TEST(CaseFile, EmptyFileGivesTheSchemaDefaultsAndNoStages) {
     const CaseConfig c = parseCaseString("");
-    // SPEC section 7's schema values, written out here independently of CaseConfig.hpp.
+    // The defaults of docs/case-file.md, written out here independently of CaseConfig.hpp.
     EXPECT_EQ(c.material.density, 2500.0);
     EXPECT_EQ(c.material.youngs_modulus, 5.0e10);
     EXPECT_EQ(c.material.poisson_ratio, 0.2);
@@ -365,8 +365,9 @@ TEST(CaseFile, DocsListEveryKeyOfEverySection) {
         }
         EXPECT_EQ(rows, caseFileKeys(section).size()) << section << " documents other keys";
     }
-    // SPEC's 10 [heat] keys plus 7 documented extras (every_n_steps, scheme, lambda, beta,
-    // bins, probe_interval, particle_heat_source).
+    // The [heat] table of docs/case-file.md: coupled, every_n_steps, model, contact_radius, solver,
+    // scheme, lambda, beta, the three temperatures, duration, dt, profile_times, bins,
+    // probe_interval, particle_heat_source.
     EXPECT_EQ(caseFileKeys("heat").size(), 17u);
     EXPECT_TRUE(caseFileKeys("no-such-section").empty());
 }

@@ -54,7 +54,8 @@ TEST(ConductanceLaw, UnknownNameListsTheValidOnes) {
 }
 
 TEST(ConductanceLaw, HalfResistancesMatchSpecTable) {
-    // kappa = 205 W/(m K), a = 1e-4 m; values by hand from SPEC section 5's table.
+    // kappa = 205 W/(m K), a = 1e-4 m; values by hand from the table of docs/models.md,
+    // "Conductance laws".
     const double kappa = 205.0;
     const double a = 1e-4;
     EXPECT_DOUBLE_EQ(KianiJalali{}.halfResistance(kappa, a), 0.6846 / (2.0 * 205.0 * 1e-4));

@@ -12,7 +12,8 @@ namespace {
 
 constexpr double kRadius = 0.002;
 
-/// The normal contact law written out again from SPEC section 3 (not from the engine):
+/// The normal contact law written out again from docs/models.md, "Forces and torques" (not from
+/// the engine):
 /// m* d'' = -max(0, K d^(3/2) + alpha sqrt(m* K) d^(1/4) d'), d(0) = 0, d'(0) = v, integrated by
 /// RK4 with 200 000 steps per contact time until the bodies separate. Returns -d'(end) / v.
 double referenceRestitution(double e_input, double e_star, double r_eff, double m_eff, double v) {

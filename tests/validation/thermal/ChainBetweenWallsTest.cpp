@@ -47,7 +47,8 @@ test::Bed chain() {
     return bed;
 }
 
-// The series resistances, bottom wall first, from SPEC's formulas (kiani-jalali, geometric).
+// The series resistances, bottom wall first, from the formulas of docs/models.md, "Conductance
+// laws" and "Contact radius" (kiani-jalali, geometric).
 std::vector<double> seriesResistances() {
     std::vector<double> resistance;
     const auto r = [](int k, double a) {

@@ -1,6 +1,7 @@
 // Heat conduction inside the DEM contact pass (ContactConduction) against the static path
-// (ConductanceGraph + explicit HeatSolver, itself validated in the other thermal tests), against
-// a hand calculation from SPEC section 5's formulas, and for energy balance and determinism.
+// (ConductanceGraph + explicit HeatSolver, itself validated in the other thermal tests), against a
+// hand calculation from the formulas of docs/models.md, "Conductance laws", and for energy balance
+// and determinism.
 
 #include "ThermalBeds.hpp"
 #include "tdem/core/Error.hpp"
@@ -250,7 +251,8 @@ TEST(ContactConduction, TemperaturesDoNotDependOnTheThreadCount) {
 
 TEST(ContactConduction, OneStepOfTwoTouchingSpheresAndAWallByHand) {
     // Sphere 0 on the hot floor, sphere 1 on top of it, no gravity and no motion: after one step
-    // each temperature moved by dt (sum of k dT) / C with k from SPEC section 5, written out here.
+    // each temperature moved by dt (sum of k dT) / C with k from docs/models.md, "Conductance
+    // laws", written out here.
     for (const std::string& name : test::allLawNames()) {
         for (const ContactRadiusModel radius :
              {ContactRadiusModel::geometric, ContactRadiusModel::hertz}) {

@@ -58,7 +58,8 @@ TEST(Fig2Conductance, LawsMatchTheirClosedFormsOverTheLoadRange) {
 }
 
 TEST(Fig2Conductance, MagnitudeMatchesSpecTimeScaleNote) {
-    // SPEC section 5: a contact conducts about 0.01-0.1 W/K for Table 1's values. BOB at 1 N:
+    // docs/models.md, "Physical time scale": a contact conducts about 0.01-0.1 W/K for Table 1's
+    // values. BOB at 1 N:
     // zeta = (3 * 0.96 * 0.002 / 2e11)^(1/3) = 3.066e-5 m, k = 2 * 205 * zeta = 0.01257 W/K.
     EXPECT_NEAR(pairConductance(1.0, "batchelor-obrien", ContactRadiusModel::hertz), 0.01257, 5e-5);
 }

@@ -1,7 +1,7 @@
 #pragma once
 // Small beds for the thermal validation tests, and the conductance laws written out a second time
-// from SPEC section 5 so that the tests do not take their reference values from the code under
-// test.
+// from docs/models.md ("Contact radius", "Conductance laws") so that the tests do not take their
+// reference values from the code under test.
 
 #include "tdem/contact/ContactGeometry.hpp"
 #include "tdem/core/Material.hpp"
@@ -18,7 +18,8 @@
 
 namespace tdem::test {
 
-/// Half-resistance r(kappa, a) [K/W] of each law, from the SPEC table (not from the law headers).
+/// Half-resistance r(kappa, a) [K/W] of each law, from the table of docs/models.md, "Conductance
+/// laws" (not from the law headers).
 inline double referenceHalfResistance(const std::string& law, double kappa, double a) {
     if (law == "kiani-jalali") {
         return 0.6846 / (2.0 * kappa * a);

@@ -27,7 +27,8 @@ test::Bed twoSpheres(const std::string& law, ContactRadiusModel radius_model) {
     return bed;
 }
 
-// k from SPEC's formulas: a = sqrt(f R* delta), k = 1 / (r(kappa_1, a) + r(kappa_2, a)).
+// k from docs/models.md, "Contact radius" and "Conductance laws": a = sqrt(f R* delta),
+// k = 1 / (r(kappa_1, a) + r(kappa_2, a)).
 double referenceConductance(const std::string& law, ContactRadiusModel radius_model) {
     const double effective_radius = radius_1 * radius_2 / (radius_1 + radius_2);
     const double f = radius_model == ContactRadiusModel::geometric ? 2.0 : 1.0;
