@@ -249,16 +249,16 @@ void DemSolver::forcePass(bool kick, bool heat) {
         m_share_start[t] = firstBlockOfShare(t, threads);
     }
     // One thread finishes each block (slots, walls, kick) right after its pairs, while its
-    // particles are in cache: every block reaching into it comes before it (4-5 % faster at
-    // 100 000 spheres). Several threads finish after a barrier: finishing early would have to
-    // leave out the blocks that another share's pairs still read (4 of the 7500-sphere bed's 15
-    // blocks on 2 threads), which unbalances the threads (measured 8 % slower on 2 threads).
+    // particles are in cache: every block reaching into it comes before it. Several threads
+    // finish after a barrier: finishing early would have to leave out the blocks that another
+    // share's pairs still read (4 of the 7500-sphere bed's 15 blocks on 2 threads), which
+    // unbalances the threads (both measured: docs/performance.md, "What was tried").
     const bool finish_early = threads == 1;
     // Several threads each take their share's blocks in order and then help with the last
     // blocks of the share with the most left, in both phases: the shares are equal in entries,
     // but a share's pairs and its finish cost differently (the 7500 bed's first half has more
-    // pairs to do, its second more slots to take in) and this machine's two cores do not run at
-    // the same speed from one minute to the next. Which thread does a block changes nothing in
+    // pairs to do, its second more slots to take in), and cores shared with other work do not run
+    // at the same speed from one minute to the next. Which thread does a block changes nothing in
     // the result: a block's pairs write only its particles' sums and its slots, its finish only
     // its particles.
     if (!finish_early) {
@@ -475,7 +475,8 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
         // particle, or, when j is in a later block, the entry into the block's next slot. A
         // branch, although a quarter of the entries cross at 100 000 spheres: writing every
         // entry to the slot and sending the j-side sums of cross entries to a sink instead
-        // (no branch on the entry) ran 6 % slower there, with fewer registers for the loop.
+        // (no branch on the entry) was slower there, with more stores and fewer registers for
+        // the loop (docs/performance.md, "What was tried").
         const auto add_to_j = [&](std::uint32_t r, std::uint32_t j, const Vec3& f, const Vec3& axis,
                                   double k, double flow) {
             if (j < end) {

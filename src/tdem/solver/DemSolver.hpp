@@ -23,16 +23,16 @@ struct DemSettings {
     double dt = 0.0;               ///< time step [s]; see rayleighTimeStep()
     /// Verlet skin [m]; 0 picks 0.01 of the smallest diameter. The vectorised pair loop costs
     /// the same for an entry that touches as for one that does not, so a short list pays: on the
-    /// paper's dense bed 0.01 d lists 2.6 entries per particle, 0.025 d 2.9 and 0.1 d 3.65 (1.6x
-    /// slower than 0.025 d; 0.01 d is 9 % faster again and 12 bytes per particle smaller); a
-    /// rebuild comes every ~skin/(2 v dt) steps (every step checks), i.e. every ~10 000 steps
-    /// for a sphere moving at 4 mm/s at dt = 0.5 us.
+    /// paper's dense bed 0.01 d lists 2.6 entries per particle, 0.025 d 2.9 and 0.1 d 3.65
+    /// (docs/performance.md, "What was tried"); a rebuild comes every ~skin/(2 v dt) steps (every
+    /// step checks), i.e. every ~10 000 steps for a sphere moving at 4 mm/s at dt = 0.5 us.
     double skin = 0.0;
     /// Largest skin [m] a list build may take while spheres move fast; 0: the smallest radius
     /// when `skin` is 0 too, else `skin` (a skin that was chosen is kept). Each build takes
     /// clamp(2 v_max dt kListSteps, skin, max_skin), v_max the fastest sphere's speed, so a list
     /// lasts ~kListSteps steps where it can: one sphere falling at 2 m/s would otherwise force a
-    /// rebuild (~16 steps' worth of the contact pass) every ~20 steps at the dense-bed skin.
+    /// rebuild, which costs many steps' worth of the contact pass, every ~20 steps at the
+    /// dense-bed skin.
     /// Settled beds keep `skin`.
     double max_skin = 0.0;
     /// Loops over fewer particles than this run on one thread: a few hundred spheres are faster
@@ -42,10 +42,10 @@ struct DemSettings {
     /// neighbour-list build (the first build included); 0: never. Only beds that run parallel
     /// (>= parallel_threshold) are sorted: there neighbours far apart in memory make the two
     /// threads fight over cache lines, while a small bed's arrays fit in cache anyway (and keep
-    /// the indices a caller gave them). A sort costs ~1/5 of a build (1.7 ms for 7500
-    /// spheres). In a settled bed a list lasts thousands of steps and the order hardly decays;
-    /// spheres in free fall rebuild every few steps, where sorting at every build took 16 % of
-    /// the time (100 000 spheres): every 8th build keeps that near 2 %.
+    /// the indices a caller gave them). A sort costs a fraction of a build. In a settled bed a
+    /// list lasts thousands of steps and the order hardly decays; spheres in free fall rebuild
+    /// every few steps, where sorting at every build is a large share of the time, while the
+    /// order decays little in eight builds (docs/performance.md, "What was tried").
     std::size_t sort_interval = 8;
     /// Particles per block of the contact pass (PairBlocks); 0: PairBlocks::blockSize(n). The
     /// order of each particle's force sum follows the blocks, so results depend on this (to
@@ -55,10 +55,10 @@ struct DemSettings {
     /// Beds from this size add each pair's force to both particles' sums entry by entry; smaller
     /// ones go row by row with i's sums in registers. The row's loop exit mispredicts about once
     /// a row, which on a bed larger than the cache also throws away the neighbours' loads in
-    /// flight; in cache the adds' trips through memory cost more. Measured against rows, with
-    /// heat (bench/pair.sh): 1 thread +4.5 % at 100 000 spheres, +13 % at 30 000, +5.5 % at
-    /// 15 000, but -2 % at 7500 (2 threads -3 %). The sums' order differs (results to
-    /// round-off), never with the thread count. Tests set it to exercise both.
+    /// flight; in cache the adds' trips through memory cost more. The threshold lies between the
+    /// bed sizes where each way was measured to win (docs/performance.md, "What was tried"). The
+    /// sums' order differs (results to round-off), never with the thread count. Tests set it to
+    /// exercise both.
     std::size_t flat_scatter_from = 10'000;
 };
 
@@ -86,16 +86,15 @@ double rayleighTime(const Particles& particles, std::span<const Material> materi
 /// The contact force is evaluated with the half-step velocity (as LIGGGHTS and LAMMPS do).
 class DemSolver {
 public:
-    /// Steps a list should last at least, where max_skin allows (see DemSettings::max_skin).
-    /// The paper case's settle (7500 spheres poured from 0.33 m, 2 threads): 195 s with 20,
-    /// 176 s with 60, 150 s with 150, 163 s with 400, 179 s with 1000 (longer lists against
-    /// fewer rebuilds).
+    /// Steps a list should last at least, where max_skin allows (see DemSettings::max_skin):
+    /// longer lists (more entries per step) against fewer rebuilds. Of the values tried from 20
+    /// to 1000, 150 settled the paper's bed fastest (docs/performance.md, "What was tried").
     static constexpr double kListSteps = 150.0;
     /// Beds from this size on prefetch in the contact pass the neighbours its rows will read
     /// next (PairBlocks::reach() ahead), which the hardware prefetcher, following the row
-    /// streams, brings too late once the bed is larger than the cache. Measured with heat
-    /// (bench/pair.sh): +25 % on 1 thread and +12 % on 2 at 100 000 spheres, no change at 30 000,
-    /// 0-2 % slower at 7500 (all in cache, the hints are pure cost).
+    /// streams, brings too late once the bed is larger than the cache. On a bed that fits in the
+    /// cache the hints are pure cost; the threshold lies between the sizes where they were
+    /// measured to win and to lose (docs/performance.md, "What was tried").
     static constexpr std::size_t kPrefetchFromParticles = 50'000;
 
     DemSolver(Particles& particles, Walls& walls, std::vector<Material> materials,
