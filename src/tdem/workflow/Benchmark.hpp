@@ -19,8 +19,8 @@ struct BenchmarkOptions {
     int repeats = 3; ///< the rate reported is the median
     /// Cache of the bed; "{N}" is replaced by the particle count (required with several sizes).
     std::string bed_file = "tdem-bench-bed-{N}.csv";
-    /// Couples an explicit heat step every DEM step (conductance network rebuilt from the
-    /// current contacts, bottom wall isothermal, side adiabatic).
+    /// Couples an explicit heat step every DEM step, inside the contact pass (ContactConduction:
+    /// bottom wall isothermal, the other walls adiabatic).
     bool heat = false;
     /// Verlet skin [m]; 0: the solver's default (0.01 diameters of the smallest sphere).
     double skin = 0.0;
@@ -46,7 +46,8 @@ struct BenchmarkResult {
     /// Translational kinetic energy sum m v^2 / 2 at the end [J] (what LIGGGHTS and LAMMPS print
     /// as ke), to check that peers run the same physics.
     double kinetic_energy = 0.0;
-    /// FNV-1a hash of the final positions' bits: equal on every thread count and repeat.
+    /// FNV-1a hash of the final positions' and temperatures' bits: equal on every thread count
+    /// and repeat.
     std::uint64_t checksum = 0;
     bool repeats_agree = true; ///< every repeat ended with the same checksum
 };
