@@ -18,7 +18,7 @@ struct RunOptions {
 };
 
 /// Runs the stages of a case in order (settle, simulate, compress, heat: those present), writing
-/// DIR/<stage>/... and DIR/summary.json (docs/models.md, "Output"), then the plots. Throws
+/// DIR/<stage>/... and DIR/summary.json (docs/models.md, "Output layout"), then the plots. Throws
 /// tdem::Error.
 void runCase(const CaseConfig& config, const RunOptions& options);
 

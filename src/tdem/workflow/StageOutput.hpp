@@ -12,7 +12,7 @@
 namespace tdem {
 
 /// One stage's output folder with its state.csv, contacts.csv, summary.json and optional
-/// ParaView series (docs/models.md, "Output").
+/// ParaView series (docs/models.md, "Output layout").
 class StageOutput {
 public:
     StageOutput(std::filesystem::path dir, bool vtk);
