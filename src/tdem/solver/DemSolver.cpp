@@ -119,6 +119,157 @@ void prefetchRange(const std::vector<T>& array, std::size_t begin, std::size_t e
     }
 }
 
+/// The row (particle i) of each of a chunk's entries without a branch per entry: count at each
+/// entry the rows that end there (one loop over the chunk's rows), then a running sum. Returns
+/// the row of the chunk's last entry.
+[[gnu::always_inline]] inline std::uint32_t chunkOwners(const std::uint32_t* __restrict row_start,
+                                                        std::uint32_t e0, std::uint32_t count,
+                                                        std::uint32_t first_row,
+                                                        std::uint32_t* __restrict row_ends,
+                                                        std::uint32_t* __restrict owner) noexcept {
+    std::fill(row_ends, row_ends + count, 0u);
+    const std::uint32_t e1 = e0 + count;
+    std::uint32_t last_row = first_row;
+    while (row_start[last_row + 1] < e1) {
+        ++row_ends[row_start[last_row + 1] - e0];
+        ++last_row;
+    }
+    for (std::uint32_t c = 0, row = first_row; c < count; ++c) {
+        row += row_ends[c];
+        owner[c] = row;
+    }
+    return last_row;
+}
+
+/// One chunk of a block's entries after the pair loop: its outputs, component by component.
+struct Chunk {
+    std::uint32_t e0;    ///< its first entry
+    std::uint32_t count; ///< entries in it
+    const std::uint32_t* owner;
+    const std::uint32_t* neighbor; ///< the list's j of each entry (from e0)
+    const double* force[3];
+    const double* axis[3];
+    const double* conductance;
+
+    Vec3 forceAt(std::uint32_t c) const noexcept { return {force[0][c], force[1][c], force[2][c]}; }
+    Vec3 axisAt(std::uint32_t c) const noexcept { return {axis[0][c], axis[1][c], axis[2][c]}; }
+};
+
+/// Where a block's entries are added: its particles' sums, and, for an entry whose j lies in a
+/// later block, the block's next cross slot (force and i; its conductance with heat).
+struct BlockSums {
+    Vec3* force;
+    Vec3* axis; ///< sum of n x F_t until finishBlock
+    double* heat;
+    float* conductance;
+    Vec3* cross_force;
+    std::uint32_t* cross_source;
+    double* cross_conductance;
+    std::size_t end;    ///< the particle after the block's last
+    std::uint32_t slot; ///< the block's next cross slot
+
+    /// j's side of an entry: straight into the block's particle, or the entry into the next
+    /// slot. A branch, although a quarter of the entries cross at 100 000 spheres: writing every
+    /// entry to the slot and sending the j-side sums of cross entries to a sink instead (no
+    /// branch on the entry) was slower, with fewer registers for the loop.
+    template <bool kHeat>
+    [[gnu::always_inline]] void addToJ(std::uint32_t r, std::uint32_t j, const Vec3& f,
+                                       const Vec3& a, double k, double flow) noexcept {
+        if (j < end) {
+            force[j] -= f;
+            axis[j] += a;
+            if constexpr (kHeat) {
+                heat[j] -= flow;
+                conductance[j] += static_cast<float>(k);
+            }
+        } else {
+            cross_force[slot] = f;
+            cross_source[slot] = r;
+            if constexpr (kHeat) {
+                cross_conductance[slot] = k;
+            }
+            ++slot;
+        }
+    }
+};
+
+/// A chunk's sums in entry order, i's side too into the particle, entry by entry: no loop per
+/// row, whose exit (rows of 0-7 entries) mispredicts about once a row and, on a bed larger than
+/// the cache, throws away the neighbours' loads in flight (see DemSettings). `history`, when
+/// not null: the next chunk's contact history is hinted one entry at a time, spread out so the
+/// hints never wait for the line fill buffers as a burst at the chunk's start did.
+template <bool kHeat>
+[[gnu::always_inline]] inline void
+addChunkFlat(const Chunk& chunk, BlockSums& sums, const double* __restrict temperature,
+             const TangentialHistory* history, std::size_t chunk_size) noexcept {
+    Vec3* __restrict force_sum = sums.force;
+    Vec3* __restrict axis_sum = sums.axis;
+    double* __restrict heat_sum = sums.heat;
+    float* __restrict conductance_sum = sums.conductance;
+    for (std::uint32_t c = 0; c < chunk.count; ++c) {
+        if (history != nullptr) {
+            prefetchForWrite(history, chunk.e0 + c + chunk_size);
+        }
+        const std::uint32_t r = chunk.owner[c];
+        const std::uint32_t j = chunk.neighbor[c];
+        const Vec3 f = chunk.forceAt(c);
+        const Vec3 axis = chunk.axisAt(c);
+        force_sum[r] += f;
+        axis_sum[r] += axis;
+        double k = 0.0;
+        double flow = 0.0;
+        if constexpr (kHeat) {
+            k = chunk.conductance[c];
+            flow = k * (temperature[j] - temperature[r]); // into i
+            heat_sum[r] += flow;
+            conductance_sum[r] += static_cast<float>(k);
+        }
+        sums.addToJ<kHeat>(r, j, f, axis, k, flow);
+    }
+}
+
+/// A chunk's sums in entry order, row by row, i's sums in registers, added to the particle at
+/// the row's end. `row_start`: the list's rows; `first_row`: the row of the chunk's first entry.
+template <bool kHeat>
+[[gnu::always_inline]] inline void
+addChunkByRows(const Chunk& chunk, BlockSums& sums, const double* __restrict temperature,
+               const TangentialHistory* history, std::size_t chunk_size,
+               const std::uint32_t* __restrict row_start, std::uint32_t first_row) noexcept {
+    for (std::uint32_t r = first_row, c = 0; c < chunk.count; ++r) {
+        const std::uint32_t row_end = std::min(row_start[r + 1] - chunk.e0, chunk.count);
+        Vec3 force_i;
+        Vec3 axis_i;
+        double heat_i = 0.0;
+        double conductance_i = 0.0;
+        const double temperature_i = kHeat ? temperature[r] : 0.0;
+        for (; c < row_end; ++c) {
+            if (history != nullptr) {
+                prefetchForWrite(history, chunk.e0 + c + chunk_size); // as in addChunkFlat
+            }
+            const std::uint32_t j = chunk.neighbor[c];
+            const Vec3 f = chunk.forceAt(c);
+            const Vec3 axis = chunk.axisAt(c);
+            force_i += f;
+            axis_i += axis;
+            double k = 0.0;
+            double flow = 0.0;
+            if constexpr (kHeat) {
+                k = chunk.conductance[c];
+                flow = k * (temperature[j] - temperature_i); // into i
+                heat_i += flow;
+                conductance_i += k;
+            }
+            sums.addToJ<kHeat>(r, j, f, axis, k, flow);
+        }
+        sums.force[r] += force_i;
+        sums.axis[r] += axis_i;
+        if constexpr (kHeat) {
+            sums.heat[r] += heat_i;
+            sums.conductance[r] += static_cast<float>(conductance_i);
+        }
+    }
+}
+
 } // namespace
 
 void DemSolver::sortParticles() {
@@ -388,20 +539,21 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
     const std::size_t end = blocks.endParticle(b);
     const std::uint32_t* __restrict row_start = list.row_start.data();
     const std::uint32_t* __restrict neighbor = list.neighbor.data();
-    const double* __restrict temperature = p.temperature.data();
-    Vec3* __restrict force_sum = p.force.data();
-    Vec3* __restrict axis_sum = p.torque.data(); // sum of n x F_t until finishBlock
-    double* __restrict heat_sum = p.heat_flow.data();
-    float* __restrict conductance_sum = m_conductance_sum.data();
-    Vec3* __restrict cross_force = m_cross_force.data();
-    std::uint32_t* __restrict cross_source = m_cross_source.data();
-    double* __restrict cross_conductance = m_cross_conductance.data();
+    BlockSums sums{p.force.data(),
+                   p.torque.data(),
+                   p.heat_flow.data(),
+                   m_conductance_sum.data(),
+                   m_cross_force.data(),
+                   m_cross_source.data(),
+                   m_cross_conductance.data(),
+                   end,
+                   blocks.firstSlot(b)};
     for (std::size_t i = first; i < end; ++i) {
-        force_sum[i] = Vec3{};
-        axis_sum[i] = Vec3{};
+        sums.force[i] = Vec3{};
+        sums.axis[i] = Vec3{};
         if constexpr (kHeat) {
-            heat_sum[i] = 0.0;
-            conductance_sum[i] = 0.0f;
+            sums.heat[i] = 0.0;
+            sums.conductance[i] = 0.0f;
         }
     }
 
@@ -409,6 +561,7 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
     // added in entry order: the vectorised loop, without a force array the size of the list.
     constexpr std::size_t kChunk = 256;
     std::uint32_t chunk_owner[kChunk];
+    std::uint32_t chunk_row_ends[kChunk];
     // Component by component, so the vectorised loop stores eight entries' x at once.
     alignas(64) double chunk_force[3][kChunk];
     alignas(64) double chunk_axis[3][kChunk];
@@ -431,31 +584,19 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
     }
     const double dt = m_settings.dt;
     const bool prefetch = p.size() >= kPrefetchFromParticles;
-    const TangentialHistory* history = arrays.history; // only hinted here
-    std::uint32_t slot = blocks.firstSlot(b);
+    // The history is only hinted at while adding, and only on beds that prefetch.
+    const TangentialHistory* history_hint = prefetch ? arrays.history : nullptr;
     const std::uint32_t entries_end = row_start[end];
-    std::uint32_t chunk_row_ends[kChunk];
     // The row of the chunk's first entry (rows may be empty, and a row may span two chunks).
-    std::uint32_t first_row = static_cast<std::uint32_t>(first);
+    auto first_row = static_cast<std::uint32_t>(first);
     for (std::uint32_t e0 = row_start[first]; e0 < entries_end; e0 += kChunk) {
         const auto count =
             static_cast<std::uint32_t>(std::min<std::size_t>(kChunk, entries_end - e0));
-        const std::uint32_t e1 = e0 + count;
         while (row_start[first_row + 1] <= e0) {
             ++first_row;
         }
-        // The owners without a branch per entry: count at each entry of the chunk the rows that
-        // end there (one loop over the chunk's rows), then a running sum.
-        std::fill(chunk_row_ends, chunk_row_ends + count, 0u);
-        std::uint32_t last_row = first_row;
-        while (row_start[last_row + 1] < e1) {
-            ++chunk_row_ends[row_start[last_row + 1] - e0];
-            ++last_row;
-        }
-        for (std::uint32_t c = 0, row = first_row; c < count; ++c) {
-            row += chunk_row_ends[c];
-            chunk_owner[c] = row;
-        }
+        const std::uint32_t last_row =
+            chunkOwners(row_start, e0, count, first_row, chunk_row_ends, chunk_owner);
         if (prefetch) {
             // The particles the next chunk's rows will be the first to read as neighbours j
             // (reach() rows on): on a bed larger than the cache the hardware prefetcher, which
@@ -471,91 +612,18 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
             }
         }
         pairForces(arrays, conduction, m_table, dt, e0, count, m_one_material);
-        // The sums in entry order. j's side of an entry goes straight into the block's
-        // particle, or, when j is in a later block, the entry into the block's next slot. A
-        // branch, although a quarter of the entries cross at 100 000 spheres: writing every
-        // entry to the slot and sending the j-side sums of cross entries to a sink instead
-        // (no branch on the entry) was slower there, with more stores and fewer registers for
-        // the loop (docs/performance.md, "What was tried").
-        const auto add_to_j = [&](std::uint32_t r, std::uint32_t j, const Vec3& f, const Vec3& axis,
-                                  double k, double flow) {
-            if (j < end) {
-                force_sum[j] -= f;
-                axis_sum[j] += axis;
-                if constexpr (kHeat) {
-                    heat_sum[j] -= flow;
-                    conductance_sum[j] += static_cast<float>(k);
-                }
-            } else {
-                cross_force[slot] = f;
-                cross_source[slot] = r;
-                if constexpr (kHeat) {
-                    cross_conductance[slot] = k;
-                }
-                ++slot;
-            }
-        };
+        const Chunk chunk{e0,
+                          count,
+                          chunk_owner,
+                          neighbor + e0,
+                          {chunk_force[0], chunk_force[1], chunk_force[2]},
+                          {chunk_axis[0], chunk_axis[1], chunk_axis[2]},
+                          chunk_conductance};
         if constexpr (kFlat) {
-            // i's side too into the particle, entry by entry: no loop per row, whose exit
-            // (rows of 0-7 entries) mispredicts about once a row and, on a bed larger than the
-            // cache, throws away the neighbours' loads in flight (see DemSettings).
-            for (std::uint32_t c = 0; c < count; ++c) {
-                if (prefetch) {
-                    // The next chunk's history, one hint per entry: spread out, so the hints
-                    // never wait for the line fill buffers as a burst at the chunk's start did.
-                    prefetchForWrite(history, e0 + c + kChunk);
-                }
-                const std::uint32_t r = chunk_owner[c];
-                const std::uint32_t j = neighbor[e0 + c];
-                const Vec3 f{chunk_force[0][c], chunk_force[1][c], chunk_force[2][c]};
-                const Vec3 axis{chunk_axis[0][c], chunk_axis[1][c], chunk_axis[2][c]};
-                force_sum[r] += f;
-                axis_sum[r] += axis;
-                double k = 0.0;
-                double flow = 0.0;
-                if constexpr (kHeat) {
-                    k = chunk_conductance[c];
-                    flow = k * (temperature[j] - temperature[r]); // into i
-                    heat_sum[r] += flow;
-                    conductance_sum[r] += static_cast<float>(k);
-                }
-                add_to_j(r, j, f, axis, k, flow);
-            }
+            addChunkFlat<kHeat>(chunk, sums, p.temperature.data(), history_hint, kChunk);
         } else {
-            // Row by row, i's sums in registers, added to the particle at the row's end.
-            for (std::uint32_t r = first_row, c = 0; c < count; ++r) {
-                const std::uint32_t row_end = std::min(row_start[r + 1] - e0, count);
-                Vec3 force_i;
-                Vec3 axis_i;
-                double heat_i = 0.0;
-                double conductance_i = 0.0;
-                const double temperature_i = kHeat ? temperature[r] : 0.0;
-                for (; c < row_end; ++c) {
-                    if (prefetch) {
-                        prefetchForWrite(history, e0 + c + kChunk); // as in the flat loop
-                    }
-                    const std::uint32_t j = neighbor[e0 + c];
-                    const Vec3 f{chunk_force[0][c], chunk_force[1][c], chunk_force[2][c]};
-                    const Vec3 axis{chunk_axis[0][c], chunk_axis[1][c], chunk_axis[2][c]};
-                    force_i += f;
-                    axis_i += axis;
-                    double k = 0.0;
-                    double flow = 0.0;
-                    if constexpr (kHeat) {
-                        k = chunk_conductance[c];
-                        flow = k * (temperature[j] - temperature_i); // into i
-                        heat_i += flow;
-                        conductance_i += k;
-                    }
-                    add_to_j(r, j, f, axis, k, flow);
-                }
-                force_sum[r] += force_i;
-                axis_sum[r] += axis_i;
-                if constexpr (kHeat) {
-                    heat_sum[r] += heat_i;
-                    conductance_sum[r] += static_cast<float>(conductance_i);
-                }
-            }
+            addChunkByRows<kHeat>(chunk, sums, p.temperature.data(), history_hint, kChunk,
+                                  row_start, first_row);
         }
     }
 }
