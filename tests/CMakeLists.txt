@@ -37,3 +37,17 @@ set_tests_properties(Architecture.IncludesPointDownTheLayers Architecture.AnIncl
                      PROPERTIES LABELS unit)
 set_tests_properties(Architecture.AnIncludeUpTheLayersFails PROPERTIES PASS_REGULAR_EXPRESSION
                      "reaches up from io/")
+
+# The house format (.clang-format, Debian's clang-format-14): a formatting diff fails the suite.
+find_program(TDEM_CLANG_FORMAT NAMES clang-format-14 clang-format REQUIRED)
+add_test(NAME Style.EveryFileIsClangFormatted
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${TDEM_CLANG_FORMAT}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/CheckFormat.cmake)
+add_test(NAME Style.AFormattingDiffFails
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/architecture/misformatted
+                 -DCLANG_FORMAT=${TDEM_CLANG_FORMAT} -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/CheckFormat.cmake)
+set_tests_properties(Style.EveryFileIsClangFormatted Style.AFormattingDiffFails PROPERTIES LABELS
+                     unit)
+set_tests_properties(Style.AFormattingDiffFails PROPERTIES PASS_REGULAR_EXPRESSION
+                     "Misformatted.cpp")

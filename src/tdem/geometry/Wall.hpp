@@ -61,6 +61,8 @@ struct Wall {
     std::uint16_t material = 0;
     Vec3 force;
 
+    // std::visit throws only on a valueless variant, which one of plain shapes never becomes.
+    // NOLINTNEXTLINE(bugprone-exception-escape)
     WallContactGeometry contact(const Vec3& centre, double radius) const noexcept {
         return std::visit([&](const auto& s) { return wallContact(s, centre, radius); }, shape);
     }

@@ -4,8 +4,8 @@
 #include "tdem/io/AtomicFile.hpp"
 
 #include <cmath>
-#include <limits>
 #include <fmt/core.h>
+#include <limits>
 
 namespace tdem {
 
@@ -126,7 +126,7 @@ void Json::dumpTo(std::string& out, int indent, int depth) const {
     const auto newline = [&](int level) {
         if (indent > 0) {
             out += '\n';
-            out.append(static_cast<std::size_t>(indent * level), ' ');
+            out.append(static_cast<std::size_t>(indent) * static_cast<std::size_t>(level), ' ');
         }
     };
     if (std::holds_alternative<std::nullptr_t>(m_value)) {

@@ -126,7 +126,7 @@ VtkSeries::VtkSeries(std::filesystem::path dir, std::string name)
 
 std::filesystem::path VtkSeries::append(const Particles& particles, double time) {
     const std::string file = fmt::format("{}_{:06}.vtp", m_name, m_next_index);
-    const std::filesystem::path path = m_dir / file;
+    std::filesystem::path path = m_dir / file;
     writeVtp(path, particles, time);
     m_frames.push_back({time, file});
     ++m_next_index;

@@ -98,6 +98,8 @@ std::uint64_t spreadBits(std::uint64_t v) noexcept {
 /// harmless: a prefetch never faults).
 template <class T>
 void prefetchForWrite(const T* array, std::size_t k) noexcept {
+    // The address is made as an integer: as a pointer past the array it would be undefined.
+    // NOLINTNEXTLINE(performance-no-int-to-ptr)
     __builtin_prefetch(
         reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(array) + k * sizeof(T)), 1,
         3);
@@ -115,6 +117,8 @@ void prefetchRange(const std::vector<T>& array, std::size_t begin, std::size_t e
     const auto last = reinterpret_cast<std::uintptr_t>(array.data() + end);
     for (auto line = reinterpret_cast<std::uintptr_t>(array.data() + begin) & ~(kLine - 1);
          line < last; line += kLine) {
+        // A line's start may lie before the array; as an integer it is no pointer out of bounds.
+        // NOLINTNEXTLINE(performance-no-int-to-ptr)
         __builtin_prefetch(reinterpret_cast<const void*>(line), 0, 3);
     }
 }

@@ -173,8 +173,11 @@ private:
     /// The rest of forcePass() for block b, on one thread, once the pairs of every block reaching
     /// into it are done (the earlier blocks' on one thread, all on several): the cross slots
     /// aimed at it, the torques, the walls, the kick.
+    /// (Its std::visit over the wall shapes throws only on a valueless variant, which one of
+    /// plain shapes never becomes.)
     template <bool kHeat>
-    void finishBlock(std::size_t b, bool kick, double& heat_ratio) noexcept;
+    void finishBlock(std::size_t b, bool kick, // NOLINT(bugprone-exception-escape)
+                     double& heat_ratio) noexcept;
     /// Throws when the last heat pass's largest dt sum_j k_ij / C_i exceeded 1; books it else.
     void finishHeatStep(double heat_dt, double heat_ratio);
     /// v += dt/2 (F/m + g), w += dt/2 T/I for particle i: the one kick formula. 1/m is

@@ -175,6 +175,7 @@ std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::
         for (const int t : threads) {
             omp_set_num_threads(t);
             std::vector<Repeat> repeats;
+            repeats.reserve(static_cast<std::size_t>(options.repeats));
             for (int k = 0; k < options.repeats; ++k) {
                 repeats.push_back(runOnce(bed, dt, options));
             }
@@ -194,10 +195,11 @@ std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::
             r.bytes_per_particle =
                 static_cast<double>(repeats.front().bytes) / static_cast<double>(count);
             std::vector<double> seconds;
+            seconds.reserve(repeats.size());
             for (const Repeat& x : repeats) {
                 seconds.push_back(x.seconds);
             }
-            std::nth_element(seconds.begin(), seconds.begin() + seconds.size() / 2, seconds.end());
+            std::nth_element(seconds.begin(), seconds.begin() + static_cast<std::ptrdiff_t>(seconds.size() / 2), seconds.end());
             r.particle_steps_per_second = static_cast<double>(count) *
                                           static_cast<double>(options.steps) /
                                           seconds[seconds.size() / 2];

@@ -1,6 +1,7 @@
 #include "tdem/workflow/Progress.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/core.h>
 #include <unistd.h>
 
@@ -8,7 +9,7 @@ namespace tdem {
 namespace {
 
 std::string duration(double seconds) {
-    const auto s = static_cast<long>(seconds + 0.5);
+    const long s = std::lround(seconds);
     if (s >= 3600) {
         return fmt::format("{}h{:02}m", s / 3600, (s % 3600) / 60);
     }

@@ -14,6 +14,7 @@ namespace fs = std::filesystem;
 
 CheckpointValues HeatProgress::toCheckpoint(const std::vector<SavedBed>& beds) const {
     std::vector<double> plate_z;
+    plate_z.reserve(beds.size());
     for (const SavedBed& bed : beds) {
         plate_z.push_back(bed.plate_z);
     }
