@@ -8,15 +8,18 @@
 #include "tdem/thermal/laws/Ott.hpp"
 
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 namespace tdem {
 
-/// The registry of conductance laws: a closed variant. Adding a law is one header in laws/ and one
-/// alternative here; names, parsing and dispatch follow from the list. The first alternative is
-/// the default (SPEC: kiani-jalali).
+/// The registry of conductance laws: a closed variant, and the only list of them. Adding a law is
+/// one header in laws/ and one alternative here; the case file's names and parameter keys, the
+/// writer, `tdem check`, the dispatch per pass and the registry's tests follow from the list. The
+/// first alternative is the default (docs/models.md, "Conductance laws": kiani-jalali).
 using ConductanceLaw = std::variant<KianiJalali, BatchelorOBrien, ArgentoBouvard, Ott>;
 
 namespace detail {
@@ -38,5 +41,43 @@ ConductanceLaw parseConductanceLaw(std::string_view name, const ErrorContext& co
 
 /// The case-file name of the law held.
 std::string_view conductanceLawName(const ConductanceLaw& law) noexcept;
+
+/// One parameter of the law held, with its value: a LawParameter without the law's type.
+struct ConductanceParameter {
+    std::string_view key;
+    std::string_view unit;
+    std::string_view meaning;
+    std::string_view requirement; ///< completes "<key> must be ..."
+    double value;
+    bool (*valid)(double value) noexcept;
+};
+
+/// The law held, described by its header's declarations (parameters with their current values).
+struct ConductanceLawInfo {
+    std::string_view key;
+    std::string_view description;
+    std::string_view reference;
+    std::vector<ConductanceParameter> parameters; ///< in the header's order
+};
+ConductanceLawInfo conductanceLawInfo(const ConductanceLaw& law);
+
+/// The held law's parameter `key`, or nothing when the held law has no parameter of that name.
+std::optional<ConductanceParameter> conductanceLawParameter(const ConductanceLaw& law,
+                                                            std::string_view key);
+
+/// Sets the held law's parameter `key` to `value` (unchecked: see ConductanceParameter::valid).
+/// Returns false, changing nothing, when the held law has no parameter of that name.
+bool setConductanceLawParameter(ConductanceLaw& law, std::string_view key, double value) noexcept;
+
+/// Every parameter key of the registry, each once, in registry order (a key may belong to
+/// several laws: beta).
+std::vector<std::string_view> conductanceParameterKeys();
+
+/// The names of the laws that have a parameter `key`, in registry order.
+std::vector<std::string_view> lawsWithParameter(std::string_view key);
+
+/// The law and its parameters for `tdem check`: lines laid out like describeCase's,
+/// "name:" padded to 34 columns, then the value.
+std::string describeConductanceLaw(const ConductanceLaw& law);
 
 } // namespace tdem

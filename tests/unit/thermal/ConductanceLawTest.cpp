@@ -2,9 +2,12 @@
 
 #include "tdem/thermal/ContactRadius.hpp"
 
+#include <algorithm>
+#include <array>
 #include <gtest/gtest.h>
 #include <numbers>
 #include <string>
+#include <vector>
 
 namespace tdem {
 namespace {
@@ -14,14 +17,71 @@ static_assert(ConductanceLawType<BatchelorOBrien>);
 static_assert(ConductanceLawType<ArgentoBouvard>);
 static_assert(ConductanceLawType<Ott>);
 
-// Not a law: no key.
+// A law with everything the concept asks for; each struct below lacks one part and is refused.
+struct Complete {
+    static constexpr std::string_view key = "x";
+    static constexpr std::string_view description = "a test law";
+    static constexpr std::string_view reference = "none";
+    double c = 1.0;
+    static constexpr std::array parameters{LawParameter<Complete>{
+        "c", "-", "constant", &Complete::c, [](double v) noexcept { return v > 0.0; }, "> 0"}};
+    double halfResistance(double, double) const noexcept { return 0.0; }
+};
+static_assert(ConductanceLawType<Complete>);
+
 struct Keyless {
+    static constexpr std::string_view description = "a test law";
+    static constexpr std::string_view reference = "none";
+    static constexpr std::array<LawParameter<Keyless>, 0> parameters{};
     double halfResistance(double, double) const noexcept { return 0.0; }
 };
 static_assert(!ConductanceLawType<Keyless>);
-// Not a law: the call may throw.
+
+struct Undescribed {
+    static constexpr std::string_view key = "x";
+    static constexpr std::string_view reference = "none";
+    static constexpr std::array<LawParameter<Undescribed>, 0> parameters{};
+    double halfResistance(double, double) const noexcept { return 0.0; }
+};
+static_assert(!ConductanceLawType<Undescribed>);
+
+struct Unreferenced {
+    static constexpr std::string_view key = "x";
+    static constexpr std::string_view description = "a test law";
+    static constexpr std::array<LawParameter<Unreferenced>, 0> parameters{};
+    double halfResistance(double, double) const noexcept { return 0.0; }
+};
+static_assert(!ConductanceLawType<Unreferenced>);
+
+// Parameters must be a list of LawParameter of the law itself, not some other list.
+struct UnlistedParameters {
+    static constexpr std::string_view key = "x";
+    static constexpr std::string_view description = "a test law";
+    static constexpr std::string_view reference = "none";
+    static constexpr std::array<std::string_view, 1> parameters{"c"};
+    double halfResistance(double, double) const noexcept { return 0.0; }
+};
+static_assert(!ConductanceLawType<UnlistedParameters>);
+
+// A default that the law's own check refuses.
+struct InvalidDefault {
+    static constexpr std::string_view key = "x";
+    static constexpr std::string_view description = "a test law";
+    static constexpr std::string_view reference = "none";
+    double c = -1.0;
+    static constexpr std::array parameters{
+        LawParameter<InvalidDefault>{"c", "-", "constant", &InvalidDefault::c,
+                                     [](double v) noexcept { return v > 0.0; }, "> 0"}};
+    double halfResistance(double, double) const noexcept { return 0.0; }
+};
+static_assert(!ConductanceLawType<InvalidDefault>);
+
+// The call may throw.
 struct Throwing {
     static constexpr std::string_view key = "x";
+    static constexpr std::string_view description = "a test law";
+    static constexpr std::string_view reference = "none";
+    static constexpr std::array<LawParameter<Throwing>, 0> parameters{};
     double halfResistance(double, double) const { return 0.0; }
 };
 static_assert(!ConductanceLawType<Throwing>);
@@ -36,6 +96,39 @@ TEST(ConductanceLaw, RegistryNamesAndDefault) {
     for (const auto name : conductance_law_names) {
         EXPECT_EQ(conductanceLawName(parseConductanceLaw(name)), name);
     }
+}
+
+TEST(ConductanceLaw, ParametersAreFoundByKeyAcrossTheRegistry) {
+    EXPECT_EQ(conductanceParameterKeys(), (std::vector<std::string_view>{"lambda", "beta"}));
+    EXPECT_EQ(lawsWithParameter("beta"), (std::vector<std::string_view>{"argento-bouvard", "ott"}));
+    EXPECT_EQ(lawsWithParameter("lambda"), (std::vector<std::string_view>{"kiani-jalali"}));
+    EXPECT_TRUE(lawsWithParameter("gamma").empty());
+
+    ConductanceLaw law = parseConductanceLaw("ott");
+    EXPECT_EQ(conductanceLawParameter(law, "beta")->value, 0.952);
+    EXPECT_FALSE(conductanceLawParameter(law, "lambda"));
+    EXPECT_TRUE(setConductanceLawParameter(law, "beta", 1.5));
+    EXPECT_EQ(std::get<Ott>(law).beta, 1.5);
+    EXPECT_FALSE(setConductanceLawParameter(law, "lambda", -1.0));
+    EXPECT_EQ(std::get<Ott>(law).beta, 1.5);
+    const ConductanceParameter beta = *conductanceLawParameter(law, "beta");
+    EXPECT_TRUE(beta.valid(0.1));
+    EXPECT_FALSE(beta.valid(0.0));
+    EXPECT_EQ(beta.requirement, "> 0");
+}
+
+TEST(ConductanceLaw, DescriptionNamesTheLawItsParametersAndReference) {
+    const std::string text = describeConductanceLaw(KianiJalali{-0.7});
+    EXPECT_NE(text.find("conductance law:"), std::string::npos) << text;
+    EXPECT_NE(text.find("kiani-jalali: Kiani-Oshtorjani & Jalali pipe model"), std::string::npos)
+        << text;
+    EXPECT_NE(text.find("  lambda [-]:"), std::string::npos) << text;
+    EXPECT_NE(text.find("-0.7 (must be < 0): Legendre-series constant"), std::string::npos) << text;
+    EXPECT_NE(text.find("doi:10.1016/j.ijheatmasstransfer.2019.118754"), std::string::npos) << text;
+    // One line per item: law, parameter, reference.
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 3);
+    const std::string bob = describeConductanceLaw(BatchelorOBrien{});
+    EXPECT_EQ(std::count(bob.begin(), bob.end(), '\n'), 2);
 }
 
 TEST(ConductanceLaw, UnknownNameListsTheValidOnes) {

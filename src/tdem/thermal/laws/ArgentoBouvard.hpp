@@ -1,5 +1,8 @@
 #pragma once
 
+#include "tdem/thermal/ConductanceLawConcept.hpp"
+
+#include <array>
 #include <numbers>
 #include <string_view>
 
@@ -26,8 +29,16 @@ namespace tdem {
 /// conduction only.
 struct ArgentoBouvard {
     static constexpr std::string_view key = "argento-bouvard";
+    static constexpr std::string_view description =
+        "Argento & Bouvard FEM fit, r = beta / (pi kappa a) (paper Eq. 35)";
+    static constexpr std::string_view reference =
+        "Int. J. Heat Mass Transfer 39 (1996) 1343-1350, doi:10.1016/0017-9310(95)00210-3";
 
     double beta = 0.899; ///< [-]
+
+    static constexpr std::array parameters{LawParameter<ArgentoBouvard>{
+        "beta", "-", "fitting constant of the resistance (Argento & Bouvard: 0.899)",
+        &ArgentoBouvard::beta, [](double v) noexcept { return v > 0.0; }, "> 0"}};
 
     double halfResistance(double conductivity, double contact_radius) const noexcept {
         return beta / (std::numbers::pi * conductivity * contact_radius);

@@ -1,5 +1,8 @@
 #pragma once
 
+#include "tdem/thermal/ConductanceLawConcept.hpp"
+
+#include <array>
 #include <string_view>
 
 namespace tdem {
@@ -25,6 +28,12 @@ namespace tdem {
 /// deformation), solid conduction only (no gas gap), static elastic contact.
 struct BatchelorOBrien {
     static constexpr std::string_view key = "batchelor-obrien";
+    static constexpr std::string_view description =
+        "Batchelor & O'Brien spreading through a small circle, r = 1 / (4 kappa a) (paper Eq. 34)";
+    static constexpr std::string_view reference =
+        "Proc. R. Soc. Lond. A 355 (1977) 313-333, doi:10.1098/rspa.1977.0100";
+
+    static constexpr std::array<LawParameter<BatchelorOBrien>, 0> parameters{};
 
     double halfResistance(double conductivity, double contact_radius) const noexcept {
         return 1.0 / (4.0 * conductivity * contact_radius);

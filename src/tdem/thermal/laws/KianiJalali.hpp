@@ -1,5 +1,8 @@
 #pragma once
 
+#include "tdem/thermal/ConductanceLawConcept.hpp"
+
+#include <array>
 #include <string_view>
 
 namespace tdem {
@@ -29,8 +32,16 @@ namespace tdem {
 /// series of Eq. 13 converges to the same constant for each of them.
 struct KianiJalali {
     static constexpr std::string_view key = "kiani-jalali";
+    static constexpr std::string_view description =
+        "Kiani-Oshtorjani & Jalali pipe model, r = -lambda / (2 kappa a) (paper Eqs. 17, 36, 37)";
+    static constexpr std::string_view reference = "Int. J. Heat Mass Transfer 145 (2019) 118754, "
+                                                  "doi:10.1016/j.ijheatmasstransfer.2019.118754";
 
     double lambda = -0.6846; ///< [-]
+
+    static constexpr std::array parameters{LawParameter<KianiJalali>{
+        "lambda", "-", "Legendre-series constant of the pipe model (paper: -0.6846)",
+        &KianiJalali::lambda, [](double v) noexcept { return v < 0.0; }, "< 0"}};
 
     double halfResistance(double conductivity, double contact_radius) const noexcept {
         return -lambda / (2.0 * conductivity * contact_radius);

@@ -1,5 +1,8 @@
 #pragma once
 
+#include "tdem/thermal/ConductanceLawConcept.hpp"
+
+#include <array>
 #include <numbers>
 #include <string_view>
 
@@ -22,8 +25,16 @@ namespace tdem {
 /// Validity: as Argento-Bouvard; solid conduction through elastically flattened contacts.
 struct Ott {
     static constexpr std::string_view key = "ott";
+    static constexpr std::string_view description =
+        "Ott's refit of Argento-Bouvard, r = beta / (pi kappa a) (paper Eq. 35)";
+    static constexpr std::string_view reference =
+        "J. K. Ott, PhD thesis, Karlsruhe Institute of Technology (2015)";
 
     double beta = 0.952; ///< [-]
+
+    static constexpr std::array parameters{
+        LawParameter<Ott>{"beta", "-", "fitting constant of the resistance (Ott: 0.952)",
+                          &Ott::beta, [](double v) noexcept { return v > 0.0; }, "> 0"}};
 
     double halfResistance(double conductivity, double contact_radius) const noexcept {
         return beta / (std::numbers::pi * conductivity * contact_radius);
