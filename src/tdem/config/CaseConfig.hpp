@@ -10,6 +10,7 @@
 
 #include "tdem/core/Material.hpp"
 #include "tdem/core/Vec3.hpp"
+#include "tdem/thermal/ConductanceLaw.hpp"
 #include "tdem/thermal/ContactRadius.hpp"
 
 #include <cstddef>
@@ -26,15 +27,9 @@ enum class ContainerType {
     None,     ///< "none": free space (no walls; no compress stage possible)
 };
 
-/// [heat] model: the contact conductance law (SPEC section 5 table).
-enum class ConductanceModel {
-    KianiJalali,     ///< "kiani-jalali": pipe model, Eqs. 17, 36, 37 (default)
-    BatchelorOBrien, ///< "batchelor-obrien": Eq. 34
-    ArgentoBouvard,  ///< "argento-bouvard": Eq. 35 with beta = 0.899
-    Ott,             ///< "ott": Eq. 35 with beta = 0.952
-};
-
-// [heat] contact_radius uses thermal's ContactRadiusModel (geometric | hertz).
+// [heat] model and its parameter keys are thermal's ConductanceLaw (the registry: each law's
+// header declares its name and parameters); contact_radius is thermal's ContactRadiusModel
+// (geometric | hertz).
 
 /// [heat] solver: how temperatures are advanced.
 enum class HeatSolverKind {
@@ -119,20 +114,18 @@ struct CompressConfig {
     double record_interval = 1.0e-4; ///< simulated time between plate.csv rows [s]
 };
 
-/// [heat]: stage — conduction through the bed (SPEC section 5).
+/// [heat]: stage — conduction through the bed (docs/models.md, "Thermal model").
 struct HeatConfig {
     /// false: heat each saved (static) bed after the DEM stages. true: advance temperatures during
     /// the DEM stages from the current contacts (every_n_steps), instead of a separate stage.
     bool coupled = false;
     int every_n_steps = 10; ///< coupled: one heat step per this many mechanical steps, >= 1
-    ConductanceModel model = ConductanceModel::KianiJalali;
     ContactRadiusModel contact_radius = ContactRadiusModel::geometric;
     HeatSolverKind solver = HeatSolverKind::Explicit;
     ImplicitScheme scheme = ImplicitScheme::BackwardEuler; ///< implicit solver only
-    /// kiani-jalali lambda [-], < 0; absent: -0.6846 (paper). Only with model = "kiani-jalali".
-    std::optional<double> lambda;
-    /// argento-bouvard / ott beta [-], > 0; absent: 0.899 / 0.952. Only with those models.
-    std::optional<double> beta;
+    /// `model` with its parameters, one case-file key each as the law's header declares them (a
+    /// key of another law is refused); default: the registry's first law with its defaults.
+    ConductanceLaw law;
     double bottom_temperature = 500.0;  ///< bottom wall (z = 0), isothermal [K]
     double top_temperature = 400.0;     ///< top plate, isothermal [K]
     double initial_temperature = 300.0; ///< all particles at the start [K]

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <span>
 #include <sstream>
 #include <toml++/toml.h>
@@ -25,12 +26,6 @@ constexpr std::array<std::string_view, 10> section_names{
 constexpr std::array<std::pair<std::string_view, ContainerType>, 2> container_names{{
     {"cylinder", ContainerType::Cylinder},
     {"none", ContainerType::None},
-}};
-constexpr std::array<std::pair<std::string_view, ConductanceModel>, 4> model_names{{
-    {"kiani-jalali", ConductanceModel::KianiJalali},
-    {"batchelor-obrien", ConductanceModel::BatchelorOBrien},
-    {"argento-bouvard", ConductanceModel::ArgentoBouvard},
-    {"ott", ConductanceModel::Ott},
 }};
 constexpr std::array<std::pair<std::string_view, ContactRadiusModel>, 2> contact_radius_keys{{
     {"geometric", ContactRadiusModel::geometric},
@@ -208,22 +203,32 @@ public:
     template <class Enum, std::size_t N>
     void read(std::string_view key, Enum& out,
               const std::array<std::pair<std::string_view, Enum>, N>& names) {
-        if (const toml::node* n = take(key)) {
-            const auto* value = n->as_string();
-            std::string valid;
-            for (const auto& [name, v] : names) {
-                valid += fmt::format("{}\"{}\"", valid.empty() ? "" : ", ", name);
-            }
-            check(key, value != nullptr,
-                  fmt::format("expected a string, one of {}; got {}", valid, typeName(*n)));
-            for (const auto& [name, v] : names) {
-                if (name == value->get()) {
-                    out = v;
-                    return;
-                }
-            }
+        std::array<std::string_view, N> valid;
+        std::transform(names.begin(), names.end(), valid.begin(),
+                       [](const auto& entry) { return entry.first; });
+        if (const std::optional<std::size_t> k = readChoice(key, valid)) {
+            out = names[*k].second;
+        }
+    }
+    /// A string that must be one of `names`: its index, or nothing when the key is absent.
+    std::optional<std::size_t> readChoice(std::string_view key,
+                                          std::span<const std::string_view> names) {
+        const toml::node* n = take(key);
+        if (n == nullptr) {
+            return std::nullopt;
+        }
+        const auto* value = n->as_string();
+        std::string valid;
+        for (const std::string_view name : names) {
+            valid += fmt::format("{}\"{}\"", valid.empty() ? "" : ", ", name);
+        }
+        check(key, value != nullptr,
+              fmt::format("expected a string, one of {}; got {}", valid, typeName(*n)));
+        const auto found = std::find(names.begin(), names.end(), value->get());
+        if (found == names.end()) {
             fail(key, fmt::format("unknown value \"{}\"; expected one of {}", value->get(), valid));
         }
+        return static_cast<std::size_t>(found - names.begin());
     }
 
     /// Reports the first key of this section that no read asked for.
@@ -426,27 +431,44 @@ void readCompress(Section& s, CompressConfig& c) {
             rangeMessage("an interval > 0 [s]", c.record_interval));
 }
 
+/// The parameter keys of every law in the registry: the chosen law's are read into it and
+/// checked; a key of another law is refused, naming the laws it belongs to.
+void readLawParameters(Section& s, ConductanceLaw& law) {
+    for (const std::string_view key : conductanceParameterKeys()) {
+        std::optional<double> value;
+        s.read(key, value);
+        if (!value) {
+            continue;
+        }
+        const std::optional<ConductanceParameter> p = conductanceLawParameter(law, key);
+        if (!p) {
+            std::vector<std::string> owners;
+            for (const std::string_view name : lawsWithParameter(key)) {
+                owners.push_back(fmt::format("\"{}\"", name));
+            }
+            s.fail(key, fmt::format("'{}' is a parameter of model = {} only, not of \"{}\"", key,
+                                    fmt::join(owners, " or "), conductanceLawName(law)));
+        }
+        s.check(key, p->valid(*value),
+                fmt::format("{} must be {} for model = \"{}\" (default {}), got {}", key,
+                            p->requirement, conductanceLawName(law), formatShortest(p->value),
+                            formatShortest(*value)));
+        setConductanceLawParameter(law, key, *value);
+    }
+}
+
 void readHeat(Section& s, HeatConfig& c) {
     s.read("coupled", c.coupled);
     long long every = c.every_n_steps;
     s.read("every_n_steps", every, 1, 1000000000);
     c.every_n_steps = static_cast<int>(every);
-    s.read("model", c.model, model_names);
+    if (const std::optional<std::size_t> k = s.readChoice("model", conductance_law_names)) {
+        c.law = parseConductanceLaw(conductance_law_names[*k]);
+    }
     s.read("contact_radius", c.contact_radius, contact_radius_keys);
     s.read("solver", c.solver, solver_names);
     s.read("scheme", c.scheme, scheme_names);
-    s.read("lambda", c.lambda);
-    s.check("lambda", !c.lambda || c.model == ConductanceModel::KianiJalali,
-            "'lambda' is a parameter of model = \"kiani-jalali\" only");
-    s.check("lambda", !c.lambda || *c.lambda < 0.0,
-            rangeMessage("lambda < 0 (paper: -0.6846)", c.lambda.value_or(0)));
-    s.read("beta", c.beta);
-    s.check("beta",
-            !c.beta || c.model == ConductanceModel::ArgentoBouvard ||
-                c.model == ConductanceModel::Ott,
-            "'beta' is a parameter of model = \"argento-bouvard\" or \"ott\" only");
-    s.check("beta", !c.beta || *c.beta > 0.0,
-            rangeMessage("beta > 0 (argento-bouvard 0.899, ott 0.952)", c.beta.value_or(0)));
+    readLawParameters(s, c.law);
     const std::array<std::pair<std::string_view, double*>, 3> temperatures{{
         {"bottom_temperature", &c.bottom_temperature},
         {"top_temperature", &c.top_temperature},
@@ -614,9 +636,6 @@ CaseConfig parseTable(const toml::table& root, const std::string& file,
 
 std::string_view toString(ContainerType type) noexcept {
     return nameOf(container_names, type);
-}
-std::string_view toString(ConductanceModel model) noexcept {
-    return nameOf(model_names, model);
 }
 std::string_view toString(ContactRadiusModel model) noexcept {
     return nameOf(contact_radius_keys, model);

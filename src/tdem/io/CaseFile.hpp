@@ -44,7 +44,6 @@ std::vector<std::string> caseFileKeys(std::string_view section);
 
 /// Case-file names of the enumerations (the strings the TOML uses).
 std::string_view toString(ContainerType type) noexcept;
-std::string_view toString(ConductanceModel model) noexcept;
 std::string_view toString(ContactRadiusModel model) noexcept;
 std::string_view toString(HeatSolverKind solver) noexcept;
 std::string_view toString(ImplicitScheme scheme) noexcept;

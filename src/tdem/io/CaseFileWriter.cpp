@@ -138,14 +138,13 @@ std::string toToml(const CaseConfig& c) {
         w.section("heat");
         w.boolean("coupled", h.coupled);
         w.integer("every_n_steps", h.every_n_steps);
-        w.string("model", toString(h.model));
+        const ConductanceLawInfo law = conductanceLawInfo(h.law);
+        w.string("model", law.key);
         w.string("contact_radius", toString(h.contact_radius));
         w.string("solver", toString(h.solver));
         w.string("scheme", toString(h.scheme));
-        if (h.model == ConductanceModel::KianiJalali) {
-            w.number("lambda", h.lambda, "-0.6846");
-        } else if (h.model != ConductanceModel::BatchelorOBrien) {
-            w.number("beta", h.beta, "the model's default");
+        for (const ConductanceParameter& p : law.parameters) {
+            w.number(p.key, p.value);
         }
         w.number("bottom_temperature", h.bottom_temperature);
         w.number("top_temperature", h.top_temperature);

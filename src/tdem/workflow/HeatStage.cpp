@@ -16,29 +16,14 @@
 #include "tdem/solver/HeatSteady.hpp"
 #include "tdem/thermal/ConductanceGraph.hpp"
 
-#include <fmt/core.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fmt/core.h>
 #include <numbers>
 
 namespace tdem {
 namespace {
-
-ConductanceLaw conductanceLaw(const HeatConfig& heat) {
-    switch (heat.model) {
-    case ConductanceModel::KianiJalali:
-        return KianiJalali{heat.lambda.value_or(KianiJalali{}.lambda)};
-    case ConductanceModel::BatchelorOBrien:
-        return BatchelorOBrien{};
-    case ConductanceModel::ArgentoBouvard:
-        return ArgentoBouvard{heat.beta.value_or(ArgentoBouvard{}.beta)};
-    case ConductanceModel::Ott:
-        return Ott{heat.beta.value_or(Ott{}.beta)};
-    }
-    return KianiJalali{};
-}
 
 /// Temperatures of the mid-height probe: one bin of a profile bin's width centred on L/2.
 HeightBins probeBin(double length, int bins) {
@@ -50,9 +35,9 @@ HeightBins probeBin(double length, int bins) {
 
 HeatSettings heatSettings(const HeatConfig& heat) {
     HeatSettings settings;
-    settings.conductance.law = conductanceLaw(heat);
+    settings.conductance.law = heat.law;
     settings.conductance.contact_radius = heat.contact_radius;
-    settings.method = heat.solver == HeatSolverKind::Explicit ? HeatMethod::explicit_euler
+    settings.method = heat.solver == HeatSolverKind::Explicit        ? HeatMethod::explicit_euler
                       : heat.scheme == ImplicitScheme::CrankNicolson ? HeatMethod::crank_nicolson
                                                                      : HeatMethod::backward_euler;
     return settings;
@@ -96,8 +81,9 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
     Json summary = Json::object();
     summary["model"] = conductanceLawName(settings.conductance.law);
     summary["contact_radius"] = contactRadiusModelName(heat.contact_radius);
-    summary["solver"] = heat.solver == HeatSolverKind::Steady ? std::string("steady")
-                                                               : std::string(heatMethodName(settings.method));
+    summary["solver"] = heat.solver == HeatSolverKind::Steady
+                            ? std::string("steady")
+                            : std::string(heatMethodName(settings.method));
     summary["particles"] = bed.localCount();
     summary["contacts"] = pairs.size();
     summary["bed_height"] = length;
@@ -105,8 +91,8 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
     summary["steady_heat_flow_top"] = steady.wall_heat_flow[top];
     summary["floating_particles"] = steady.floating_particles;
     if (delta_t != 0.0) {
-        summary["kappa_eff"] = effectiveConductivity(steady.wall_heat_flow[bottom], length, area,
-                                                     delta_t);
+        summary["kappa_eff"] =
+            effectiveConductivity(steady.wall_heat_flow[bottom], length, area, delta_t);
     }
     const double probe_steady = binTemperature(probe_weights, steady_bed.temperature)[0];
     const double explicit_bound = explicitStableTimeStep(graph, bed);
@@ -118,7 +104,8 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
         HeatSolver solver(settings);
         CsvTable profile({"time", "z", "temperature", "solid_fraction", "analytic"});
         CsvTable probe({"time", "temperature", "analytic"});
-        CsvTable books({"time", "stored_heat", "heat_flow_bottom", "heat_flow_top", "wall_heat_in"});
+        CsvTable books(
+            {"time", "stored_heat", "heat_flow_bottom", "heat_flow_top", "wall_heat_in"});
         std::vector<double> probe_times{0.0};
         std::vector<double> probe_values{binTemperature(probe_weights, bed.temperature)[0]};
         std::vector<double> profile_times;
@@ -178,9 +165,9 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
             for (std::size_t k = 0; k < bins.count; ++k) {
                 profile.addRow({profile_times[p], heights[k], profile_values[p * bins.count + k],
                                 solid_fraction[k],
-                                diffusivity > 0.0
-                                    ? slabTemperature(slab, diffusivity, heights[k], profile_times[p])
-                                    : std::nan("")});
+                                diffusivity > 0.0 ? slabTemperature(slab, diffusivity, heights[k],
+                                                                    profile_times[p])
+                                                  : std::nan("")});
             }
         }
         for (std::size_t p = 0; p < probe_times.size(); ++p) {
@@ -190,8 +177,8 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
                               : std::nan("")});
         }
         if (std::abs(probe_steady - heat.initial_temperature) > 1e-9 * std::abs(delta_t)) {
-            const CharacteristicTime tau = characteristicTime(probe_times, probe_values,
-                                                              probe_steady, heat.initial_temperature);
+            const CharacteristicTime tau = characteristicTime(
+                probe_times, probe_values, probe_steady, heat.initial_temperature);
             summary["tau"] = tau.tau;
             summary["tau_tail_fraction"] = tau.tail_fraction;
         } else {

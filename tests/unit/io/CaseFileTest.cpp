@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace tdem {
@@ -46,7 +47,8 @@ TEST(CaseFile, SectionsPresentWithoutKeysGiveTheirDefaults) {
               (std::vector<double>{0.28e5, 16e5, 80e5, 155e5, 405e5}));
     EXPECT_EQ(c.compress->relax_time, 0.0);
     EXPECT_FALSE(c.heat->coupled);
-    EXPECT_EQ(c.heat->model, ConductanceModel::KianiJalali);
+    ASSERT_TRUE(std::holds_alternative<KianiJalali>(c.heat->law));
+    EXPECT_EQ(std::get<KianiJalali>(c.heat->law).lambda, -0.6846);
     EXPECT_EQ(c.heat->contact_radius, ContactRadiusModel::geometric);
     EXPECT_EQ(c.heat->solver, HeatSolverKind::Explicit);
     EXPECT_EQ(c.heat->bottom_temperature, 500.0);
@@ -99,8 +101,8 @@ vtk = true
     EXPECT_EQ(c.simulation.threads, 3);
     EXPECT_EQ(c.simulation.neighbor_skin, 0.0004);
     EXPECT_TRUE(c.compress->stop_at_targets);
-    EXPECT_EQ(c.heat->model, ConductanceModel::Ott);
-    EXPECT_EQ(c.heat->beta, 0.95);
+    ASSERT_TRUE(std::holds_alternative<Ott>(c.heat->law));
+    EXPECT_EQ(std::get<Ott>(c.heat->law).beta, 0.95);
     EXPECT_EQ(c.heat->solver, HeatSolverKind::Implicit);
     EXPECT_EQ(c.heat->scheme, ImplicitScheme::CrankNicolson);
     EXPECT_EQ(c.heat->contact_radius, ContactRadiusModel::hertz);
@@ -224,7 +226,15 @@ const BadCase bad_cases[] = {
     {"lambda for another law",
      "[heat]\nmodel = \"ott\"\nlambda = -0.7\n",
      3,
-     {"'heat.lambda'", "kiani-jalali"}},
+     {"'heat.lambda'", "kiani-jalali", "not of \"ott\""}},
+    {"beta without a model that has it",
+     "[heat]\nbeta = 0.9\n",
+     2,
+     {"'heat.beta'", "\"argento-bouvard\" or \"ott\"", "not of \"kiani-jalali\""}},
+    {"positive lambda",
+     "[heat]\nmodel = \"kiani-jalali\"\nlambda = 0.5\n",
+     3,
+     {"'heat.lambda'", "lambda must be < 0", "default -0.6846", "got 0.5"}},
     {"negative temperature",
      "[heat]\ninitial_temperature = -20.0\n",
      2,
@@ -329,7 +339,7 @@ beta = 0.899
     EXPECT_EQ(again.simulation.dt, 4.7891234567891e-7);
     EXPECT_EQ(again.compress->target_pressures,
               (std::vector<double>{1e-300, 0.1, 0.30000000000000004, 4.05e7}));
-    EXPECT_EQ(again.heat->beta, 0.899);
+    EXPECT_EQ(std::get<ArgentoBouvard>(again.heat->law).beta, 0.899);
     EXPECT_EQ(toToml(again), printed);
 }
 
@@ -372,12 +382,9 @@ TEST(CaseFile, DocsListEveryKeyOfEverySection) {
 }
 
 TEST(CaseFile, EnumNamesRoundTrip) {
-    for (const ConductanceModel m :
-         {ConductanceModel::KianiJalali, ConductanceModel::BatchelorOBrien,
-          ConductanceModel::ArgentoBouvard, ConductanceModel::Ott}) {
-        const CaseConfig c =
-            parseCaseString("[heat]\nmodel = \"" + std::string(toString(m)) + "\"\n");
-        EXPECT_EQ(c.heat->model, m);
+    for (const std::string_view name : conductance_law_names) {
+        const CaseConfig c = parseCaseString("[heat]\nmodel = \"" + std::string(name) + "\"\n");
+        EXPECT_EQ(conductanceLawName(c.heat->law), name);
     }
     EXPECT_EQ(toString(HeatSolverKind::Steady), "steady");
     EXPECT_EQ(toString(ImplicitScheme::BackwardEuler), "backward-euler");
