@@ -653,6 +653,7 @@ std::string describeCase(const CaseConfig& config) {
              fmt::format("{}", stepsFor(1e-3 / config.compress->plate_speed, dt, config,
                                         "compress.plate_speed")));
     }
+    text += config.heat ? describeConductanceLaw(config.heat->law) : std::string();
     return text;
 }
 
