@@ -1,40 +1,39 @@
 #pragma once
-// Small beds for the thermal validation tests, and the conductance laws written out a second time
-// from SPEC section 5 so that the tests do not take their reference values from the code under
-// test.
+// Small beds for the thermal validation tests, and the conductance laws' references
+// (LawReferences.hpp) looked up by name.
 
+#include "LawReferences.hpp"
 #include "tdem/contact/ContactGeometry.hpp"
 #include "tdem/core/Material.hpp"
 #include "tdem/core/Particles.hpp"
 #include "tdem/geometry/Wall.hpp"
 #include "tdem/neighbor/ContactSearch.hpp"
 #include "tdem/thermal/ConductanceGraph.hpp"
+#include "tdem/thermal/ConductanceLaw.hpp"
 
 #include <cmath>
 #include <numbers>
 #include <random>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace tdem::test {
 
-/// Half-resistance r(kappa, a) [K/W] of each law, from the SPEC table (not from the law headers).
+/// Half-resistance r(kappa, a) [K/W] of the law called `law` with its default parameters, from
+/// LawReferences.hpp (not from the law headers).
 inline double referenceHalfResistance(const std::string& law, double kappa, double a) {
-    if (law == "kiani-jalali") {
-        return 0.6846 / (2.0 * kappa * a);
-    }
-    if (law == "batchelor-obrien") {
-        return 1.0 / (4.0 * kappa * a);
-    }
-    if (law == "argento-bouvard") {
-        return 0.899 / (std::numbers::pi * kappa * a);
-    }
-    return 0.952 / (std::numbers::pi * kappa * a); // ott
+    return std::visit(
+        [&]<class Law>(const Law& l) {
+            return TwoSphereReference<Law>::halfResistance(l, kappa, a);
+        },
+        parseConductanceLaw(law));
 }
 
+/// The names of every law in the registry.
 inline const std::vector<std::string>& allLawNames() {
-    static const std::vector<std::string> names{"kiani-jalali", "batchelor-obrien",
-                                                "argento-bouvard", "ott"};
+    static const std::vector<std::string> names(conductance_law_names.begin(),
+                                                conductance_law_names.end());
     return names;
 }
 
