@@ -43,17 +43,34 @@ endif()
 # Sources are found by folder so that adding a file needs no edit here; the folders are the
 # architecture (see ARCHITECTURE.md).
 file(GLOB_RECURSE TDEM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tdem/*.cpp)
-add_library(tdem_lib ${TDEM_SOURCES})
+
+# How every library source is compiled; the test of the law registry compiles some sources a
+# second time the same way (tests/CMakeLists.txt).
+function(tdem_library_settings target)
+    target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(${target} PUBLIC OpenMP::OpenMP_CXX fmt::fmt Eigen3::Eigen
+                          PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+                                  tdem_warnings)
+    # No errno from sqrt and friends: the library never reads errno after maths (only after
+    # system calls), and without the flag every std::sqrt carries a compare and a call for
+    # negative input. Results for finite, in-domain inputs are unchanged (same instruction,
+    # same rounding).
+    target_compile_options(${target} PRIVATE -fno-math-errno)
+    target_compile_definitions(${target} PUBLIC TDEM_VERSION="${PROJECT_VERSION}"
+                                                TDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
+# The sources that include the conductance-law registry, and the rest (compiled once, shared
+# with the registry's test, which builds the former again with an extra law).
+include(cmake/IncludersOf.cmake)
+tdem_includers_of(TDEM_LAW_SOURCES ${PROJECT_SOURCE_DIR}/src tdem/thermal/ConductanceLaw.hpp)
+set(TDEM_LAW_FREE_SOURCES ${TDEM_SOURCES})
+list(REMOVE_ITEM TDEM_LAW_FREE_SOURCES ${TDEM_LAW_SOURCES})
+add_library(tdem_law_free OBJECT ${TDEM_LAW_FREE_SOURCES})
+tdem_library_settings(tdem_law_free)
+add_library(tdem_lib ${TDEM_LAW_SOURCES} $<TARGET_OBJECTS:tdem_law_free>)
 add_library(tdem::lib ALIAS tdem_lib)
-target_include_directories(tdem_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tdem_lib PUBLIC OpenMP::OpenMP_CXX fmt::fmt Eigen3::Eigen
-                               PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json tdem_warnings)
-# No errno from sqrt and friends: the library never reads errno after maths (only after system
-# calls), and without the flag every std::sqrt carries a compare and a call for negative input.
-# Results for finite, in-domain inputs are unchanged (same instruction, same rounding).
-target_compile_options(tdem_lib PRIVATE -fno-math-errno)
-target_compile_definitions(tdem_lib PUBLIC TDEM_VERSION="${PROJECT_VERSION}"
-                                           TDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+tdem_library_settings(tdem_lib)
 
 add_executable(tdem ${PROJECT_SOURCE_DIR}/apps/tdem/main.cpp)
 target_link_libraries(tdem PRIVATE tdem::lib CLI11::CLI11 tdem_warnings)

@@ -14,13 +14,25 @@
 #include <variant>
 #include <vector>
 
+// A build may append laws to the registry without editing this file: the registry's own test
+// compiles the sources that include it a second time with a header that declares its law and
+// defines TDEM_EXTRA_CONDUCTANCE_LAWS (ARCHITECTURE.md, "How to add a conductance law"). The
+// library defines neither.
+#ifdef TDEM_EXTRA_CONDUCTANCE_LAW_HEADER
+#include TDEM_EXTRA_CONDUCTANCE_LAW_HEADER
+#endif
+#ifndef TDEM_EXTRA_CONDUCTANCE_LAWS
+#define TDEM_EXTRA_CONDUCTANCE_LAWS
+#endif
+
 namespace tdem {
 
 /// The registry of conductance laws: a closed variant, and the only list of them. Adding a law is
 /// one header in laws/ and one alternative here; the case file's names and parameter keys, the
 /// writer, `tdem check`, the dispatch per pass and the registry's tests follow from the list. The
 /// first alternative is the default (docs/models.md, "Conductance laws": kiani-jalali).
-using ConductanceLaw = std::variant<KianiJalali, BatchelorOBrien, ArgentoBouvard, Ott>;
+using ConductanceLaw =
+    std::variant<KianiJalali, BatchelorOBrien, ArgentoBouvard, Ott TDEM_EXTRA_CONDUCTANCE_LAWS>;
 
 namespace detail {
 template <class Variant>
