@@ -25,20 +25,6 @@
 namespace tdem {
 namespace {
 
-ConductanceLaw conductanceLaw(const HeatConfig& heat) {
-    switch (heat.model) {
-    case ConductanceModel::KianiJalali:
-        return KianiJalali{heat.lambda.value_or(KianiJalali{}.lambda)};
-    case ConductanceModel::BatchelorOBrien:
-        return BatchelorOBrien{};
-    case ConductanceModel::ArgentoBouvard:
-        return ArgentoBouvard{heat.beta.value_or(ArgentoBouvard{}.beta)};
-    case ConductanceModel::Ott:
-        return Ott{heat.beta.value_or(Ott{}.beta)};
-    }
-    return KianiJalali{};
-}
-
 /// Temperatures of the mid-height probe: one bin of a profile bin's width centred on L/2.
 HeightBins probeBin(double length, int bins) {
     const double half_width = 0.5 * length / std::max(bins, 1);
@@ -49,7 +35,7 @@ HeightBins probeBin(double length, int bins) {
 
 HeatSettings heatSettings(const HeatConfig& heat) {
     HeatSettings settings;
-    settings.conductance.law = conductanceLaw(heat);
+    settings.conductance.law = heat.law;
     settings.conductance.contact_radius = heat.contact_radius;
     settings.method = heat.solver == HeatSolverKind::Explicit        ? HeatMethod::explicit_euler
                       : heat.scheme == ImplicitScheme::CrankNicolson ? HeatMethod::crank_nicolson
