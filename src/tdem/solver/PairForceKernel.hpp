@@ -55,10 +55,10 @@ void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
         // whole Vec3s into the input struct.
         const auto load = [](const Vec3& r) { return Vec3{r.x, r.y, r.z}; };
         const PairEntryInput<double> p{load(x[i]),
-                                       load(x[j]),
                                        load(v[i]),
-                                       load(v[j]),
                                        load(spin[i]),
+                                       load(x[j]),
+                                       load(v[j]),
                                        load(spin[j]),
                                        radius[i],
                                        radius[j],

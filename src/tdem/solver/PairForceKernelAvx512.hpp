@@ -206,10 +206,10 @@ void pairForceLoopAvx512(const PairForceArrays& a, const PairConductionArrays& h
         // (Masked, from zeros: the unmasked gather's start value is another of GCC 12's warnings.)
         const PairEntryInput<Doubles8> p{
             gatherVec3(a.position, i),
-            gatherVec3(a.position, j),
             gatherVec3(a.velocity, i),
-            gatherVec3(a.velocity, j),
             gatherVec3(a.spin, i),
+            gatherVec3(a.position, j),
+            gatherVec3(a.velocity, j),
             gatherVec3(a.spin, j),
             Doubles8(_mm512_mask_i32gather_pd(zero, 0xff, i_index, a.radius, 8)),
             Doubles8(_mm512_mask_i32gather_pd(zero, 0xff, j_index, a.radius, 8)),

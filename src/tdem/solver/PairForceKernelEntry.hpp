@@ -18,10 +18,10 @@ namespace tdem::detail {
 template <class T>
 struct PairEntryInput {
     Vec3Of<T> position_i;
-    Vec3Of<T> position_j;
     Vec3Of<T> velocity_i;
-    Vec3Of<T> velocity_j;
     Vec3Of<T> spin_i;
+    Vec3Of<T> position_j;
+    Vec3Of<T> velocity_j;
     Vec3Of<T> spin_j;
     T radius_i;
     T radius_j;
