@@ -1,9 +1,10 @@
 // Coupled mode: heat advanced every n mechanical steps from the moving bed's contacts.
 
+#include "tdem/workflow/CoupledHeat.hpp"
+
 #include "tdem/io/CaseFile.hpp"
 #include "tdem/solver/DemSolver.hpp"
 #include "tdem/solver/HeatBalance.hpp"
-#include "tdem/workflow/CoupledHeat.hpp"
 
 #include <gtest/gtest.h>
 

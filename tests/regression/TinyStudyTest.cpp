@@ -5,13 +5,12 @@
 #include "tdem/core/Particles.hpp"
 #include "tdem/io/ParticleFile.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <sstream>
 #include <string>
 
@@ -67,8 +66,8 @@ profile_times = [0.5, 2.0, 5.0, 10.0]
 dir = "out"
 vtk = true
 )";
-        const std::string command = "cd '" + s_dir.string() + "' && '" TDEM_BINARY
-                                    "' run tiny.toml -q -j 1 > log.txt 2>&1";
+        const std::string command =
+            "cd '" + s_dir.string() + "' && '" TDEM_BINARY "' run tiny.toml -q -j 1 > log.txt 2>&1";
         s_exit = std::system(command.c_str());
     }
     static void TearDownTestSuite() { fs::remove_all(s_dir); }
@@ -84,10 +83,10 @@ TEST_F(TinyStudy, RunsToTheEndAndWritesEveryOutput) {
     ASSERT_EQ(s_exit, 0) << std::ifstream(s_dir / "log.txt").rdbuf();
     const fs::path out = s_dir / "out";
     for (const char* file :
-         {"summary.json", "case.toml", "settle/state.csv", "settle/summary.json", "compress/plate.csv",
-          "compress/frames.pvd", "compress/p0.03/state.csv", "compress/p0.3/summary.json",
-          "heat/p0.3/profile.csv", "heat/p0.3/probe.csv", "heat/p0.3/heat.csv",
-          "heat/p0.3/state.csv", "heat/p0.3/summary.json"}) {
+         {"summary.json", "case.toml", "settle/state.csv", "settle/summary.json",
+          "compress/plate.csv", "compress/frames.pvd", "compress/p0.03/state.csv",
+          "compress/p0.3/summary.json", "heat/p0.3/profile.csv", "heat/p0.3/probe.csv",
+          "heat/p0.3/heat.csv", "heat/p0.3/state.csv", "heat/p0.3/summary.json"}) {
         EXPECT_TRUE(fs::exists(out / file)) << file;
     }
 }
@@ -147,12 +146,12 @@ TEST_F(TinyStudy, HeatBooksCloseOnEveryBed) {
 }
 
 TEST(CommandLine, BadCaseFileIsAClearErrorAndNonZeroExit) {
-    const fs::path dir = fs::temp_directory_path() / ("tdem-bad-case-" + std::to_string(::getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("tdem-bad-case-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     std::ofstream(dir / "bad.toml") << "[material]\ndensity = -1.0\n";
-    const std::string command =
-        "'" TDEM_BINARY "' run '" + (dir / "bad.toml").string() + "' > '" +
-        (dir / "log.txt").string() + "' 2>&1";
+    const std::string command = "'" TDEM_BINARY "' run '" + (dir / "bad.toml").string() + "' > '" +
+                                (dir / "log.txt").string() + "' 2>&1";
     const int status = std::system(command.c_str());
     std::stringstream log;
     log << std::ifstream(dir / "log.txt").rdbuf();
@@ -181,8 +180,8 @@ max_time = 0.5
 [output]
 dir = "out"
 )";
-    const std::string command = "cd '" + dir.string() + "' && '" TDEM_BINARY
-                                "' run case.toml -q -j 1 > log.txt 2>&1";
+    const std::string command =
+        "cd '" + dir.string() + "' && '" TDEM_BINARY "' run case.toml -q -j 1 > log.txt 2>&1";
     const int status = std::system(command.c_str());
     std::stringstream log;
     log << std::ifstream(dir / "log.txt").rdbuf();

@@ -31,12 +31,24 @@ struct Vec3 {
     friend constexpr bool operator==(const Vec3&, const Vec3&) = default;
 };
 
-constexpr Vec3 operator+(Vec3 a, const Vec3& b) noexcept { return a += b; }
-constexpr Vec3 operator-(Vec3 a, const Vec3& b) noexcept { return a -= b; }
-constexpr Vec3 operator-(const Vec3& a) noexcept { return {-a.x, -a.y, -a.z}; }
-constexpr Vec3 operator*(Vec3 a, double s) noexcept { return a *= s; }
-constexpr Vec3 operator*(double s, Vec3 a) noexcept { return a *= s; }
-constexpr Vec3 operator/(const Vec3& a, double s) noexcept { return {a.x / s, a.y / s, a.z / s}; }
+constexpr Vec3 operator+(Vec3 a, const Vec3& b) noexcept {
+    return a += b;
+}
+constexpr Vec3 operator-(Vec3 a, const Vec3& b) noexcept {
+    return a -= b;
+}
+constexpr Vec3 operator-(const Vec3& a) noexcept {
+    return {-a.x, -a.y, -a.z};
+}
+constexpr Vec3 operator*(Vec3 a, double s) noexcept {
+    return a *= s;
+}
+constexpr Vec3 operator*(double s, Vec3 a) noexcept {
+    return a *= s;
+}
+constexpr Vec3 operator/(const Vec3& a, double s) noexcept {
+    return {a.x / s, a.y / s, a.z / s};
+}
 
 constexpr double dot(const Vec3& a, const Vec3& b) noexcept {
     return a.x * b.x + a.y * b.y + a.z * b.z;
@@ -44,8 +56,12 @@ constexpr double dot(const Vec3& a, const Vec3& b) noexcept {
 constexpr Vec3 cross(const Vec3& a, const Vec3& b) noexcept {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-constexpr double norm2(const Vec3& a) noexcept { return dot(a, a); }
-inline double norm(const Vec3& a) noexcept { return std::sqrt(norm2(a)); }
+constexpr double norm2(const Vec3& a) noexcept {
+    return dot(a, a);
+}
+inline double norm(const Vec3& a) noexcept {
+    return std::sqrt(norm2(a));
+}
 /// `condition ? a : b`, component by component: a select, not a branch, so that loops using it
 /// vectorise.
 constexpr Vec3 select(bool condition, const Vec3& a, const Vec3& b) noexcept {

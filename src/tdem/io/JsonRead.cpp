@@ -3,12 +3,11 @@
 #include "tdem/core/Error.hpp"
 #include "tdem/io/Json.hpp"
 
-#include <fmt/core.h>
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
+#include <fmt/core.h>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace tdem {

@@ -48,7 +48,9 @@ public:
 
     std::array<int, 3> dims() const noexcept { return m_dims; }
     double cellSize() const noexcept { return m_cell_size; }
-    std::size_t cellCount() const noexcept { return m_cell_start.empty() ? 0 : m_cell_start.size() - 1; }
+    std::size_t cellCount() const noexcept {
+        return m_cell_start.empty() ? 0 : m_cell_start.size() - 1;
+    }
 
 private:
     std::size_t cellIndex(int x, int y, int z) const noexcept {

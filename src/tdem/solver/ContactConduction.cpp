@@ -11,8 +11,8 @@ ContactConduction::ContactConduction(const ConductanceSettings& settings,
                                      std::span<const Material> materials,
                                      std::vector<WallThermalCondition> walls,
                                      std::uint64_t every_n_steps)
-    : m_radius_factor(contactRadiusFactor(settings.contact_radius)),
-      m_materials(materials.size()), m_walls(std::move(walls)), m_every(every_n_steps) {
+    : m_radius_factor(contactRadiusFactor(settings.contact_radius)), m_materials(materials.size()),
+      m_walls(std::move(walls)), m_every(every_n_steps) {
     if (m_every < 1) {
         throw Error("conduction in the contact pass: every_n_steps must be >= 1");
     }
@@ -26,8 +26,7 @@ ContactConduction::ContactConduction(const ConductanceSettings& settings,
                 const double kappa = materials[a].conductivity;
                 const double r1 = law.halfResistance(kappa, 1.0);
                 const double r2 = law.halfResistance(kappa, 2.0);
-                if (!(r1 > 0.0) || !std::isfinite(r1) ||
-                    std::abs(r1 - 2.0 * r2) > 1e-12 * r1) {
+                if (!(r1 > 0.0) || !std::isfinite(r1) || std::abs(r1 - 2.0 * r2) > 1e-12 * r1) {
                     throw Error(fmt::format(
                         "conduction in the contact pass needs a law whose half-resistance is "
                         "c / (kappa a) with c / kappa > 0; '{}' gives r(1 m) = {} and r(2 m) = {} "

@@ -199,7 +199,9 @@ std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::
             for (const Repeat& x : repeats) {
                 seconds.push_back(x.seconds);
             }
-            std::nth_element(seconds.begin(), seconds.begin() + static_cast<std::ptrdiff_t>(seconds.size() / 2), seconds.end());
+            std::nth_element(seconds.begin(),
+                             seconds.begin() + static_cast<std::ptrdiff_t>(seconds.size() / 2),
+                             seconds.end());
             r.particle_steps_per_second = static_cast<double>(count) *
                                           static_cast<double>(options.steps) /
                                           seconds[seconds.size() / 2];

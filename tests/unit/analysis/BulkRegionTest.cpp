@@ -1,11 +1,11 @@
 #include "tdem/analysis/BulkRegion.hpp"
+
 #include "tdem/analysis/HeightBinning.hpp"
 #include "tdem/core/Error.hpp"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 
 namespace tdem {

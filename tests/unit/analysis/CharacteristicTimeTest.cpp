@@ -1,9 +1,9 @@
 #include "tdem/analysis/CharacteristicTime.hpp"
+
 #include "tdem/core/Error.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <vector>
 
 namespace tdem {

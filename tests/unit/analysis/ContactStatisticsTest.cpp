@@ -1,9 +1,9 @@
 #include "tdem/analysis/ContactStatistics.hpp"
+
 #include "tdem/core/Error.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 #include <random>
 #include <vector>

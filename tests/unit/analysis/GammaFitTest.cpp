@@ -1,10 +1,10 @@
 #include "tdem/analysis/GammaFit.hpp"
-#include "tdem/solver/HeatSteady.hpp"
-#include "tdem/core/Error.hpp"
 
-#include <gtest/gtest.h>
+#include "tdem/core/Error.hpp"
+#include "tdem/solver/HeatSteady.hpp"
 
 #include <cmath>
+#include <gtest/gtest.h>
 #include <limits>
 #include <vector>
 

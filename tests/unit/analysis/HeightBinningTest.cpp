@@ -1,10 +1,10 @@
 #include "tdem/analysis/HeightBinning.hpp"
-#include "tdem/core/Error.hpp"
 
-#include <gtest/gtest.h>
+#include "tdem/core/Error.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 #include <random>
 #include <vector>

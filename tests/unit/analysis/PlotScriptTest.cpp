@@ -1,11 +1,10 @@
 // tools/plot.py on a synthetic output directory holding every CSV it knows: each PNG must appear
 // and be non-empty. Skipped only where /usr/bin/python3 has no matplotlib.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <numbers>
 #include <string>
 #include <unistd.h>

@@ -1,8 +1,8 @@
 #include "tdem/core/Material.hpp"
+
 #include "tdem/core/Particles.hpp"
 
 #include <gtest/gtest.h>
-
 #include <vector>
 
 namespace tdem {

@@ -1,11 +1,11 @@
-#include "../ErrorMessage.hpp"
 #include "tdem/io/Checkpoint.hpp"
 
+#include "../ErrorMessage.hpp"
 #include "TestFiles.hpp"
+#include "tdem/config/CaseConfig.hpp"
 #include "tdem/core/Error.hpp"
 #include "tdem/io/AtomicFile.hpp"
 #include "tdem/solver/DemSolver.hpp"
-#include "tdem/config/CaseConfig.hpp"
 #include "tdem/workflow/Insertion.hpp"
 
 #include <cstring>

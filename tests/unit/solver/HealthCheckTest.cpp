@@ -1,9 +1,9 @@
-#include "../ErrorMessage.hpp"
 #include "tdem/solver/HealthCheck.hpp"
 
+#include "../ErrorMessage.hpp"
+#include "tdem/config/CaseConfig.hpp"
 #include "tdem/core/Error.hpp"
 #include "tdem/solver/DemSolver.hpp"
-#include "tdem/config/CaseConfig.hpp"
 #include "tdem/workflow/Insertion.hpp"
 
 #include <cmath>

@@ -7,9 +7,8 @@
 #include "tdem/analysis/HeightBinning.hpp"
 #include "tdem/analysis/SlabSolution.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <random>
 #include <vector>
 

@@ -1,13 +1,13 @@
 // The analytical 1D solution (paper Appendix A) against an independent Crank-Nicolson solution
 // of the heat equation, its own boundary and initial conditions, and the characteristic time.
-#include "tdem/analysis/CharacteristicTime.hpp"
 #include "tdem/analysis/SlabSolution.hpp"
-#include "tdem/core/Error.hpp"
 
-#include <gtest/gtest.h>
+#include "tdem/analysis/CharacteristicTime.hpp"
+#include "tdem/core/Error.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 #include <vector>
 

@@ -5,10 +5,9 @@
 #include "tdem/geometry/Wall.hpp"
 #include "tdem/solver/DemSolver.hpp"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <random>
 
 namespace tdem {

@@ -20,7 +20,7 @@ struct ImpactRecord {
     double max_force = 0.0;    ///< largest normal force on body i [N]
     Vec3 velocity_after;       ///< of body i (sphere-sphere: relative to the centre of mass)
     Vec3 angular_velocity_after;
-    double max_energy = 0.0;   ///< largest kinetic + elastic energy seen during the impact [J]
+    double max_energy = 0.0; ///< largest kinetic + elastic energy seen during the impact [J]
 };
 
 inline Material glass(double restitution, double friction) {
@@ -75,8 +75,7 @@ inline ImpactRecord runImpact(const Material& material, double radius, bool on_p
                 std::max(record.max_energy, particles.kineticEnergy() + solver.elasticEnergy());
             if (g >= 0.0) {
                 // Near separation the force vanishes and the gap grows linearly.
-                const double separation_time =
-                    solver.time() - solver.dt() * g / (g - previous_gap);
+                const double separation_time = solver.time() - solver.dt() * g / (g - previous_gap);
                 record.contact_time = separation_time - touch_time;
                 break;
             }

@@ -24,8 +24,7 @@ TEST(ObliqueImpact, GrossSlidingMatchesTheImpulseSolution) {
     const Material m = glass(1.0, mu);
     const double vn = 0.5;
     const double vt = 3.0;
-    const ImpactRecord r =
-        runImpact(m, kRadius, true, {vt, 0, -vn}, {}, 1e-7, stepFor(m, vn));
+    const ImpactRecord r = runImpact(m, kRadius, true, {vt, 0, -vn}, {}, 1e-7, stepFor(m, vn));
     // Measured 1e-8 relative; the first few steps, before the spring reaches the Coulomb limit,
     // carry a tangential impulse deficit of order (K_t dt)/(m) << 1e-5.
     EXPECT_NEAR(r.velocity_after.x / (vt - 2.0 * mu * vn), 1.0, 1e-5);
@@ -62,8 +61,8 @@ TEST_P(StickingImpact, SpringStoresAndReturnsEnergyWithoutCreatingAny) {
     const double e0 = 0.5 * mass * (vn * vn + vt * vt);
     const ImpactRecord r = runImpact(m, kRadius, true, {vt, 0, -vn}, {}, 1e-7, stepFor(m, vn));
     const double inertia = 0.4 * mass * kRadius * kRadius;
-    const double e_final = 0.5 * mass * norm2(r.velocity_after) +
-                           0.5 * inertia * norm2(r.angular_velocity_after);
+    const double e_final =
+        0.5 * mass * norm2(r.velocity_after) + 0.5 * inertia * norm2(r.angular_velocity_after);
     const double e_rigid = e0 - 2.0 / 7.0 * 0.5 * mass * vt * vt;
     // Velocity Verlet at 400 steps per contact: energy error measured below 2e-6 of E_0.
     EXPECT_LE(r.max_energy, e0 * (1.0 + 1e-5));

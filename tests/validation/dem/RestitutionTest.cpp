@@ -4,7 +4,6 @@
 #include "ImpactHarness.hpp"
 
 #include <gtest/gtest.h>
-
 #include <numbers>
 
 namespace tdem::test {
@@ -25,7 +24,8 @@ double referenceRestitution(double e_input, double e_star, double r_eff, double 
         if (d <= 0.0) {
             return 0.0;
         }
-        const double f = k * std::pow(d, 1.5) + alpha * std::sqrt(m_eff * k) * std::pow(d, 0.25) * rate;
+        const double f =
+            k * std::pow(d, 1.5) + alpha * std::sqrt(m_eff * k) * std::pow(d, 0.25) * rate;
         return -std::max(0.0, f) / m_eff;
     };
     const double t_c = hertzImpact(e_star, r_eff, m_eff, v).contact_time;

@@ -5,9 +5,8 @@
 #include "tdem/geometry/Wall.hpp"
 #include "tdem/solver/DemSolver.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 namespace tdem {
 namespace {
@@ -43,9 +42,11 @@ TEST(Statics, ColumnOfSpheresSettlesToHertzOverlapsLevelByLevel) {
     const double floor_overlap = kRadius - particles.position[0].z;
     EXPECT_NEAR(floor_overlap / hertzOverlap(n * weight, e_star, kRadius), 1.0, 1e-6);
     for (int k = 0; k + 1 < n; ++k) {
-        const double overlap = 2.0 * kRadius - (particles.position[k + 1].z - particles.position[k].z);
+        const double overlap =
+            2.0 * kRadius - (particles.position[k + 1].z - particles.position[k].z);
         const double load = (n - 1 - k) * weight; // spheres above this contact
-        EXPECT_NEAR(overlap / hertzOverlap(load, e_star, 0.5 * kRadius), 1.0, 1e-6) << "level " << k;
+        EXPECT_NEAR(overlap / hertzOverlap(load, e_star, 0.5 * kRadius), 1.0, 1e-6)
+            << "level " << k;
     }
     // The floor carries the whole column.
     EXPECT_NEAR(walls.walls[0].force.z / (-n * weight), 1.0, 1e-6);

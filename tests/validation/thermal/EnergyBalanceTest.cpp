@@ -40,8 +40,7 @@ void checkBalance(HeatMethod method, double dt_over_bound, int steps) {
     HeatSettings settings;
     settings.method = method;
     HeatSolver solver(settings);
-    const double dt =
-        dt_over_bound * explicitStableTimeStep(bed.graph, bed.particles);
+    const double dt = dt_over_bound * explicitStableTimeStep(bed.graph, bed.particles);
     for (int s = 0; s < steps; ++s) {
         solver.step(bed.particles, bed.graph, dt);
     }
