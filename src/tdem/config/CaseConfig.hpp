@@ -1,9 +1,10 @@
 #pragma once
 
-// The whole case file as typed structs (SPEC section 7). TOML is read only in io/CaseFile; past it
-// everything is these structs. Each field is one case-file key: the section is the struct, the key
-// is the field name, the default is the initialiser (the paper's study unless said otherwise), the
-// unit is in the comment. docs/case-file.md lists the same keys for users: keep the two in step.
+// The whole case file as typed structs (docs/case-file.md). TOML is read only in io/CaseFile; past
+// it everything is these structs. Each field is one case-file key: the section is the struct, the
+// key is the field name, the default is the initialiser (the paper's study unless said otherwise),
+// the unit is in the comment. docs/case-file.md lists the same keys for users: keep the two in
+// step.
 //
 // A stage runs when its section is present (std::optional engaged), in the order settle, simulate,
 // compress, heat.
@@ -65,7 +66,7 @@ struct ParticlesConfig {
     /// Solid fraction of the insertion region [-], (0, 0.4]: spheres are placed without overlap
     /// in the lowest part of the cylinder, of height count V / (fraction pi (Rc - R)^2) + 2R (the
     /// volume the centres can reach), which must fit in container.height. Low values give a
-    /// dilute start (SPEC section 4); random sequential addition jams near 0.38.
+    /// dilute start (docs/models.md, "Insertion"); random sequential addition jams near 0.38.
     double insertion_solid_fraction = 0.3;
     /// Magnitude of a random initial velocity (uniform direction) [m/s]; 0 = start at rest.
     double initial_speed = 0.0;

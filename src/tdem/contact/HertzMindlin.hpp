@@ -15,7 +15,8 @@ struct TangentialHistory {
 };
 
 /// Hertz-Mindlin contact with the paper's damping (Kiani-Oshtorjani & Jalali 2019, Eqs. 22-33;
-/// doi:10.1016/j.ijheatmasstransfer.2019.118753), as SPEC section 3 fixes it:
+/// doi:10.1016/j.ijheatmasstransfer.2019.118753), as docs/models.md, "Forces and torques" states
+/// it:
 ///
 ///   F_n = K_n d^(3/2) - eta_n v_n >= 0,     K_n = 4/3 E* sqrt(R*)
 ///   eta_n = alpha sqrt(m* K_n) d^(1/4)      (Eq. 28; equals 2 sqrt(5/6) |beta| sqrt(S_n m*))
@@ -25,7 +26,7 @@ struct TangentialHistory {
 /// d is the overlap, v_n and v_t the normal and tangential parts of the contact-point velocity of
 /// i relative to j, F_s the tangential spring force (the history).
 ///
-/// Choices (SPEC leaves them open or the paper is wrong):
+/// Choices (the paper leaves them open or is wrong; docs/models.md, "Choices and why"):
 /// - The spring is incremental (Mindlin-Deresiewicz): the force grows by K_t times the slip
 ///   increment, and when the contact unloads (d falls) it is scaled by K_t(new)/K_t(old) =
 ///   sqrt(d_new/d_old), so it vanishes with the contact. Energy is never created (checked in

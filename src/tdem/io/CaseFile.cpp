@@ -534,7 +534,7 @@ void checkAcrossSections(const CaseConfig& c, Section& container, Section& parti
                                     "radius {} m (container.radius)",
                                     formatShortest(c.particles.radius),
                                     formatShortest(c.container.radius)));
-        // The insertion region must fit below the container's top (SPEC section 4).
+        // The insertion region must fit below the container's top (docs/models.md, "Insertion").
         const double needed =
             insertionHeight(c.particles.count, c.particles.radius, c.container.radius,
                             c.particles.insertion_solid_fraction);

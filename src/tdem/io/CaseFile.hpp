@@ -1,6 +1,6 @@
 #pragma once
 
-// Case files (TOML, SPEC section 7) to and from CaseConfig. Every problem is a tdem::Error whose
+// Case files (TOML, docs/case-file.md) to and from CaseConfig. Every problem is a tdem::Error whose
 // message names the file, the line, the key path (e.g. `material.density`) and what was expected:
 // unknown sections and keys, wrong types (an integer is accepted where a float is expected, not
 // the reverse), non-finite numbers and non-physical values.

@@ -36,7 +36,8 @@ static_assert(sizeof(Vec3) == 3 * sizeof(double));
 static_assert(sizeof(TangentialHistory) == 4 * sizeof(double));
 
 // The helpers below are always inlined: a call would pass their vectors through memory, and past
-// a few uses GCC 12 stops inlining gatherVec3 on its own (the out-of-line copy cost 6 % at 7500).
+// a few uses GCC 12 stops inlining gatherVec3 on its own (an out-of-line copy was measurably
+// slower: docs/performance.md, "What was tried").
 //
 // GCC 12's unmasked forms of a few intrinsics start from an "undefined" vector that it then
 // warns of (-Wmaybe-uninitialized, GCC bug 105593); the masked forms with every lane kept

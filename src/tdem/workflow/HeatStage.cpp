@@ -182,7 +182,8 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
             summary["tau"] = tau.tau;
             summary["tau_tail_fraction"] = tau.tail_fraction;
         } else {
-            summary["tau"] = Json(); // mid-height never moves: tau is 0/0 (SPEC section 6)
+            summary["tau"] =
+                Json(); // mid-height never moves: tau is 0/0 (docs/models.md, "Analysis")
         }
         profile.write(dir / "profile.csv");
         probe.write(dir / "probe.csv");

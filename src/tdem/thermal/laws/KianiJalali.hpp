@@ -22,7 +22,7 @@ namespace tdem {
 ///
 /// Reference: M. Kiani-Oshtorjani, P. Jalali, Thermal discrete element method for transient heat
 /// conduction in granular packing under compressive forces, Int. J. Heat Mass Transfer 145 (2019)
-/// 118754, doi:10.1016/j.ijheatmasstransfer.2019.118754.
+/// 118753, doi:10.1016/j.ijheatmasstransfer.2019.118753.
 ///
 /// Parameters:
 ///   lambda [-]  Legendre-series constant, computed in the paper as -0.6846 (must be < 0).
@@ -34,8 +34,8 @@ struct KianiJalali {
     static constexpr std::string_view key = "kiani-jalali";
     static constexpr std::string_view description =
         "Kiani-Oshtorjani & Jalali pipe model, r = -lambda / (2 kappa a) (paper Eqs. 17, 36, 37)";
-    static constexpr std::string_view reference = "Int. J. Heat Mass Transfer 145 (2019) 118754, "
-                                                  "doi:10.1016/j.ijheatmasstransfer.2019.118754";
+    static constexpr std::string_view reference = "Int. J. Heat Mass Transfer 145 (2019) 118753, "
+                                                  "doi:10.1016/j.ijheatmasstransfer.2019.118753";
 
     double lambda = -0.6846; ///< [-]
 
