@@ -124,7 +124,7 @@ TEST(ConductanceLaw, DescriptionNamesTheLawItsParametersAndReference) {
         << text;
     EXPECT_NE(text.find("  lambda [-]:"), std::string::npos) << text;
     EXPECT_NE(text.find("-0.7 (must be < 0): Legendre-series constant"), std::string::npos) << text;
-    EXPECT_NE(text.find("doi:10.1016/j.ijheatmasstransfer.2019.118754"), std::string::npos) << text;
+    EXPECT_NE(text.find("doi:10.1016/j.ijheatmasstransfer.2019.118753"), std::string::npos) << text;
     // One line per item: law, parameter, reference.
     EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 3);
     const std::string bob = describeConductanceLaw(BatchelorOBrien{});
