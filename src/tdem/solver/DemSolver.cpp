@@ -99,10 +99,9 @@ std::uint64_t spreadBits(std::uint64_t v) noexcept {
 template <class T>
 void prefetchForWrite(const T* array, std::size_t k) noexcept {
     // The address is made as an integer: as a pointer past the array it would be undefined.
+    const auto address = reinterpret_cast<std::uintptr_t>(array) + k * sizeof(T);
     // NOLINTNEXTLINE(performance-no-int-to-ptr)
-    __builtin_prefetch(
-        reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(array) + k * sizeof(T)), 1,
-        3);
+    __builtin_prefetch(reinterpret_cast<const void*>(address), 1, 3);
 }
 
 /// Hints the cache to load elements [begin, end) of `array` (clamped to its size), one line at

@@ -51,6 +51,9 @@ ConductanceLaw parseConductanceLaw(std::string_view name, const ErrorContext& co
     return law;
 }
 
+// std::visit throws only on a valueless variant, which a variant of laws (plain structs of
+// doubles) never becomes.
+// NOLINTNEXTLINE(bugprone-exception-escape)
 std::string_view conductanceLawName(const ConductanceLaw& law) noexcept {
     return std::visit([](const auto& l) -> std::string_view { return l.key; }, law);
 }
@@ -69,6 +72,9 @@ std::optional<ConductanceParameter> conductanceLawParameter(const ConductanceLaw
     return std::nullopt;
 }
 
+// std::visit throws only on a valueless variant, which a variant of laws (plain structs of
+// doubles) never becomes.
+// NOLINTNEXTLINE(bugprone-exception-escape)
 bool setConductanceLawParameter(ConductanceLaw& law, std::string_view key, double value) noexcept {
     return std::visit(
         [&]<ConductanceLawType Law>(Law& l) {

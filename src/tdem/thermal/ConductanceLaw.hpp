@@ -52,7 +52,8 @@ inline constexpr auto conductance_law_names = detail::LawKeys<ConductanceLaw>::k
 ConductanceLaw parseConductanceLaw(std::string_view name, const ErrorContext& context = {});
 
 /// The case-file name of the law held.
-std::string_view conductanceLawName(const ConductanceLaw& law) noexcept;
+std::string_view conductanceLawName( // NOLINT(bugprone-exception-escape): see the definition
+    const ConductanceLaw& law) noexcept;
 
 /// One parameter of the law held, with its value: a LawParameter without the law's type.
 struct ConductanceParameter {
@@ -79,7 +80,8 @@ std::optional<ConductanceParameter> conductanceLawParameter(const ConductanceLaw
 
 /// Sets the held law's parameter `key` to `value` (unchecked: see ConductanceParameter::valid).
 /// Returns false, changing nothing, when the held law has no parameter of that name.
-bool setConductanceLawParameter(ConductanceLaw& law, std::string_view key, double value) noexcept;
+bool setConductanceLawParameter( // NOLINT(bugprone-exception-escape): see the definition
+    ConductanceLaw& law, std::string_view key, double value) noexcept;
 
 /// Every parameter key of the registry, each once, in registry order (a key may belong to
 /// several laws: beta).

@@ -43,6 +43,140 @@ HeatSettings heatSettings(const HeatConfig& heat) {
     return settings;
 }
 
+namespace {
+
+/// What the transient run of a bed needs of its static set-up.
+struct TransientInputs {
+    const CaseConfig& config;
+    const HeatSettings& settings;
+    const ConductanceGraph& graph;
+    const HeightBins& bins;
+    const BinWeights& weights;       ///< the profile's bins
+    const BinWeights& probe_weights; ///< the mid-height probe's bin
+    const std::vector<double>& solid_fraction;
+    double length;       ///< bed height, floor to plate [m]
+    std::size_t bottom;  ///< the floor's wall index
+    std::size_t top;     ///< the plate's
+    double probe_steady; ///< the probe's steady temperature [K]
+};
+
+/// The temperatures recorded while the bed heats.
+struct HeatRecords {
+    std::vector<double> probe_times{0.0};
+    std::vector<double> probe_values;
+    std::vector<double> profile_times;
+    std::vector<double> profile_values; ///< bins.count per profile time
+    CsvTable books{{"time", "stored_heat", "heat_flow_bottom", "heat_flow_top", "wall_heat_in"}};
+    std::uint64_t steps = 0;
+    double stored_start = 0.0;
+};
+
+/// Integrates from event to event (profile times, probe times, the end), recording the probe,
+/// the profiles and the heat books at each.
+HeatRecords march(const TransientInputs& in, HeatSolver& solver, Particles& bed,
+                  Progress& progress) {
+    const HeatConfig& heat = *in.config.heat;
+    HeatRecords records;
+    records.probe_values.push_back(binTemperature(in.probe_weights, bed.temperature)[0]);
+    records.stored_start = storedHeat(bed);
+    records.books.addRow({0.0, records.stored_start, 0.0, 0.0, 0.0});
+    std::vector<double> events(heat.profile_times.begin(), heat.profile_times.end());
+    for (double t = heat.probe_interval; t < heat.duration; t += heat.probe_interval) {
+        events.push_back(t);
+    }
+    events.push_back(heat.duration);
+    std::sort(events.begin(), events.end());
+    events.erase(std::unique(events.begin(), events.end()), events.end());
+    double now = 0.0;
+    progress.start("heat", heat.duration);
+    for (const double event : events) {
+        if (event > now) {
+            records.steps += solver.advance(bed, in.graph, event - now, heat.dt);
+            now = event;
+        }
+        const HeatBalance& balance = solver.balance();
+        records.books.addRow({now, storedHeat(bed), balance.wall_heat_flow[in.bottom],
+                              balance.wall_heat_flow[in.top], balance.wallHeatIn()});
+        records.probe_times.push_back(now);
+        records.probe_values.push_back(binTemperature(in.probe_weights, bed.temperature)[0]);
+        if (std::find(heat.profile_times.begin(), heat.profile_times.end(), event) !=
+            heat.profile_times.end()) {
+            const std::vector<double> t_bins = binTemperature(in.weights, bed.temperature);
+            records.profile_times.push_back(now);
+            records.profile_values.insert(records.profile_values.end(), t_bins.begin(),
+                                          t_bins.end());
+        }
+        progress.update(now, records.steps, now / heat.duration);
+    }
+    progress.finish(fmt::format("{} heat steps", records.steps));
+    return records;
+}
+
+/// Heats the bed in time: the records, gamma from all profiles, the analytic columns with the
+/// fitted diffusivity, tau from the probe; profile.csv, probe.csv and heat.csv into `dir`.
+void runTransient(const TransientInputs& in, Particles& bed, const std::filesystem::path& dir,
+                  Progress& progress, Json& summary) {
+    const HeatConfig& heat = *in.config.heat;
+    const HeightBins& bins = in.bins;
+    HeatSolver solver(in.settings);
+    const HeatRecords r = march(in, solver, bed, progress);
+    const Slab1D slab{in.length, heat.bottom_temperature, heat.top_temperature,
+                      heat.initial_temperature};
+    std::vector<double> heights(bins.count);
+    for (std::size_t k = 0; k < bins.count; ++k) {
+        heights[k] = bins.centre(k);
+    }
+    double diffusivity = 0.0;
+    if (!r.profile_times.empty()) {
+        const GammaFit fit =
+            fitGamma(slab, in.config.material, r.profile_times, heights, r.profile_values);
+        diffusivity = fit.diffusivity;
+        summary["gamma"] = fit.gamma;
+        summary["gamma_std_error"] = fit.gamma_std_error;
+        summary["gamma_rms_residual"] = fit.rms_residual;
+        summary["alpha"] = fit.diffusivity;
+    }
+    const auto analytic = [&](double z, double t) {
+        return diffusivity > 0.0 ? slabTemperature(slab, diffusivity, z, t) : std::nan("");
+    };
+    CsvTable profile({"time", "z", "temperature", "solid_fraction", "analytic"});
+    for (std::size_t p = 0; p < r.profile_times.size(); ++p) {
+        for (std::size_t k = 0; k < bins.count; ++k) {
+            profile.addRow({r.profile_times[p], heights[k], r.profile_values[p * bins.count + k],
+                            in.solid_fraction[k], analytic(heights[k], r.profile_times[p])});
+        }
+    }
+    CsvTable probe({"time", "temperature", "analytic"});
+    for (std::size_t p = 0; p < r.probe_times.size(); ++p) {
+        probe.addRow(
+            {r.probe_times[p], r.probe_values[p], analytic(0.5 * in.length, r.probe_times[p])});
+    }
+    const double delta_t = heat.bottom_temperature - heat.top_temperature;
+    if (std::abs(in.probe_steady - heat.initial_temperature) > 1e-9 * std::abs(delta_t)) {
+        const CharacteristicTime tau = characteristicTime(
+            r.probe_times, r.probe_values, in.probe_steady, heat.initial_temperature);
+        summary["tau"] = tau.tau;
+        summary["tau_tail_fraction"] = tau.tail_fraction;
+    } else {
+        // Mid-height never moves: tau is 0/0 (docs/models.md, "Analysis").
+        summary["tau"] = Json();
+    }
+    profile.write(dir / "profile.csv");
+    probe.write(dir / "probe.csv");
+    r.books.write(dir / "heat.csv");
+    const HeatBalance& balance = solver.balance();
+    summary["duration"] = heat.duration;
+    summary["dt"] = heat.dt;
+    summary["steps"] = r.steps;
+    summary["heat_flow_bottom"] = balance.wall_heat_flow[in.bottom];
+    summary["heat_flow_top"] = balance.wall_heat_flow[in.top];
+    summary["stored_heat_change"] = storedHeat(bed) - r.stored_start;
+    summary["wall_heat_in"] = balance.wallHeatIn();
+    summary["source_heat_in"] = balance.source_heat_in;
+}
+
+} // namespace
+
 Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
              const std::filesystem::path& dir, Progress& progress) {
     const auto start = std::chrono::steady_clock::now();
@@ -101,102 +235,9 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
     if (heat.solver == HeatSolverKind::Steady) {
         bed.temperature = steady_bed.temperature;
     } else {
-        HeatSolver solver(settings);
-        CsvTable profile({"time", "z", "temperature", "solid_fraction", "analytic"});
-        CsvTable probe({"time", "temperature", "analytic"});
-        CsvTable books(
-            {"time", "stored_heat", "heat_flow_bottom", "heat_flow_top", "wall_heat_in"});
-        std::vector<double> probe_times{0.0};
-        std::vector<double> probe_values{binTemperature(probe_weights, bed.temperature)[0]};
-        std::vector<double> profile_times;
-        std::vector<double> profile_values;
-        const double stored_start = storedHeat(bed);
-        books.addRow({0.0, stored_start, 0.0, 0.0, 0.0});
-
-        // March from event to event: profile times, probe times, the end.
-        std::vector<double> events(heat.profile_times.begin(), heat.profile_times.end());
-        for (double t = heat.probe_interval; t < heat.duration; t += heat.probe_interval) {
-            events.push_back(t);
-        }
-        events.push_back(heat.duration);
-        std::sort(events.begin(), events.end());
-        events.erase(std::unique(events.begin(), events.end()), events.end());
-        double now = 0.0;
-        std::uint64_t steps = 0;
-        progress.start("heat", heat.duration);
-        for (const double event : events) {
-            if (event > now) {
-                steps += solver.advance(bed, graph, event - now, heat.dt);
-                now = event;
-            }
-            const HeatBalance& balance = solver.balance();
-            books.addRow({now, storedHeat(bed), balance.wall_heat_flow[bottom],
-                          balance.wall_heat_flow[top], balance.wallHeatIn()});
-            probe_times.push_back(now);
-            probe_values.push_back(binTemperature(probe_weights, bed.temperature)[0]);
-            if (std::find(heat.profile_times.begin(), heat.profile_times.end(), event) !=
-                heat.profile_times.end()) {
-                const std::vector<double> t_bins = binTemperature(weights, bed.temperature);
-                profile_times.push_back(now);
-                profile_values.insert(profile_values.end(), t_bins.begin(), t_bins.end());
-            }
-            progress.update(now, steps, now / heat.duration);
-        }
-        progress.finish(fmt::format("{} heat steps", steps));
-
-        // gamma from all profiles, then the analytic columns with the fitted diffusivity.
-        const Slab1D slab{length, heat.bottom_temperature, heat.top_temperature,
-                          heat.initial_temperature};
-        std::vector<double> heights(bins.count);
-        for (std::size_t k = 0; k < bins.count; ++k) {
-            heights[k] = bins.centre(k);
-        }
-        double diffusivity = 0.0;
-        if (!profile_times.empty()) {
-            const GammaFit fit =
-                fitGamma(slab, config.material, profile_times, heights, profile_values);
-            diffusivity = fit.diffusivity;
-            summary["gamma"] = fit.gamma;
-            summary["gamma_std_error"] = fit.gamma_std_error;
-            summary["gamma_rms_residual"] = fit.rms_residual;
-            summary["alpha"] = fit.diffusivity;
-        }
-        for (std::size_t p = 0; p < profile_times.size(); ++p) {
-            for (std::size_t k = 0; k < bins.count; ++k) {
-                profile.addRow({profile_times[p], heights[k], profile_values[p * bins.count + k],
-                                solid_fraction[k],
-                                diffusivity > 0.0 ? slabTemperature(slab, diffusivity, heights[k],
-                                                                    profile_times[p])
-                                                  : std::nan("")});
-            }
-        }
-        for (std::size_t p = 0; p < probe_times.size(); ++p) {
-            probe.addRow({probe_times[p], probe_values[p],
-                          diffusivity > 0.0
-                              ? slabTemperature(slab, diffusivity, 0.5 * length, probe_times[p])
-                              : std::nan("")});
-        }
-        if (std::abs(probe_steady - heat.initial_temperature) > 1e-9 * std::abs(delta_t)) {
-            const CharacteristicTime tau = characteristicTime(
-                probe_times, probe_values, probe_steady, heat.initial_temperature);
-            summary["tau"] = tau.tau;
-            summary["tau_tail_fraction"] = tau.tail_fraction;
-        } else {
-            summary["tau"] =
-                Json(); // mid-height never moves: tau is 0/0 (docs/models.md, "Analysis")
-        }
-        profile.write(dir / "profile.csv");
-        probe.write(dir / "probe.csv");
-        books.write(dir / "heat.csv");
-        const HeatBalance& balance = solver.balance();
-        summary["duration"] = heat.duration;
-        summary["dt"] = heat.dt;
-        summary["steps"] = steps;
-        summary["heat_flow_bottom"] = balance.wall_heat_flow[bottom];
-        summary["heat_flow_top"] = balance.wall_heat_flow[top];
-        summary["stored_heat_change"] = storedHeat(bed) - stored_start;
-        summary["wall_heat_in"] = balance.wallHeatIn();
-        summary["source_heat_in"] = balance.source_heat_in;
+        const TransientInputs in{config,         settings, graph,  bins, weights,     probe_weights,
+                                 solid_fraction, length,   bottom, top,  probe_steady};
+        runTransient(in, bed, dir, progress, summary);
     }
     summary["probe_steady_temperature"] = probe_steady;
     summary["wall_time_s"] =
