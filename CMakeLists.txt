@@ -11,7 +11,20 @@ endif()
 
 option(TDEM_BUILD_TESTS "Build the test suite" ON)
 option(TDEM_BUILD_BENCH "Build the Google Benchmark kernels" ON)
-option(TDEM_NATIVE "Tune for the build machine (-march=native)" ON)
+# The SIMD target, as GROMACS's GMX_SIMD: `native` tunes for the build machine (-march=native;
+# the contact pass's AVX-512 loop where the compiler then defines __AVX512F__), `avx512` and
+# `avx2` for a known instruction set (x86-64-v4, with the AVX-512 loop, and x86-64-v3), `none`
+# for no -march at all (the plain loop only, for packagers). A pair rounds the same in the plain
+# and the AVX-512 loop (-ffp-contract=off below; PairForceKernel's bitwise tests).
+set(TDEM_SIMD native CACHE STRING "SIMD target: native, avx512, avx2 or none")
+set_property(CACHE TDEM_SIMD PROPERTY STRINGS native avx512 avx2 none)
+if(DEFINED TDEM_NATIVE)
+    message(DEPRECATION "TDEM_NATIVE is replaced by TDEM_SIMD (TDEM_NATIVE=OFF is TDEM_SIMD=none)")
+    if(NOT TDEM_NATIVE)
+        set_property(CACHE TDEM_SIMD PROPERTY VALUE none)
+    endif()
+    unset(TDEM_NATIVE CACHE)
+endif()
 option(TDEM_FUZZ "Build only the libFuzzer targets of the readers (clang; see fuzz/)" OFF)
 
 find_package(OpenMP REQUIRED)
@@ -24,8 +37,14 @@ find_package(nlohmann_json REQUIRED)
 add_library(tdem_warnings INTERFACE)
 target_compile_options(tdem_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                -Wno-sign-conversion)
-if(TDEM_NATIVE)
+if(TDEM_SIMD STREQUAL "native")
     add_compile_options(-march=native)
+elseif(TDEM_SIMD STREQUAL "avx512")
+    add_compile_options(-march=x86-64-v4)
+elseif(TDEM_SIMD STREQUAL "avx2")
+    add_compile_options(-march=x86-64-v3)
+elseif(NOT TDEM_SIMD STREQUAL "none")
+    message(FATAL_ERROR "TDEM_SIMD must be native, avx512, avx2 or none, not '${TDEM_SIMD}'")
 endif()
 # Every multiply and add rounded on its own (no fused multiply-add contraction): the contact
 # loop is vectorised, and a contracted loop body and its scalar remainder would round one pair
