@@ -58,26 +58,31 @@ set_tests_properties(Style.AFormattingDiffFails PROPERTIES PASS_REGULAR_EXPRESSI
 # of them can be shared); the others are the library's own objects. Benchmark, Reproduce and
 # DenseBed are left out: only main.cpp reaches them, and a source left out that the test does
 # reach fails the link, it cannot be mixed in unseen.
-set(extra_law_dir ${CMAKE_CURRENT_SOURCE_DIR}/extra_law)
-set(extra_law_sources ${TDEM_LAW_SOURCES})
-list(FILTER extra_law_sources EXCLUDE REGEX "/workflow/(Benchmark|Reproduce|DenseBed)\\.cpp$")
-add_library(tdem_lib_extra_law STATIC ${extra_law_sources} $<TARGET_OBJECTS:tdem_law_free>)
-tdem_library_settings(tdem_lib_extra_law)
-target_compile_definitions(tdem_lib_extra_law PUBLIC
-    TDEM_EXTRA_CONDUCTANCE_LAW_HEADER="${extra_law_dir}/RegisterSpreadingLaw.hpp")
-add_executable(tdem_extra_law_tests ${extra_law_dir}/ExtraLawTest.cpp
-                                    ${CMAKE_CURRENT_SOURCE_DIR}/validation/thermal/LawRegistryTest.cpp)
-target_link_libraries(tdem_extra_law_tests PRIVATE tdem_lib_extra_law GTest::gtest_main tdem_warnings)
-target_compile_definitions(tdem_extra_law_tests PRIVATE
-    TDEM_EXTRA_LAW_REFERENCE_HEADER="${extra_law_dir}/SpreadingReference.hpp"
-    TDEM_EXTRA_LAW_DOCS="${extra_law_dir}/case-file-rows.md")
-gtest_discover_tests(tdem_extra_law_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "ExtraLawBuild."
-                     PROPERTIES LABELS unit ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
-# The list above is made when cmake runs; this fails when an include added since has changed it.
-list(JOIN TDEM_LAW_SOURCES "," law_sources)
-add_test(NAME Architecture.ExtraLawBuildCompilesEverySourceOfTheRegistry
-         COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/src
-                 -DHEADER=tdem/thermal/ConductanceLaw.hpp "-DEXPECTED=${law_sources}" -P
-                 ${PROJECT_SOURCE_DIR}/cmake/IncludersOf.cmake)
-set_tests_properties(Architecture.ExtraLawBuildCompilesEverySourceOfTheRegistry
-                     PROPERTIES LABELS unit)
+# TDEM_EXTRA_LAW_TEST=OFF (the sanitizer preset) leaves it out: it proves a compile-time claim,
+# which the release suite shows, and its code paths are the main suite's.
+option(TDEM_EXTRA_LAW_TEST "Build the registry's extra-law test (sources compiled twice)" ON)
+if(TDEM_EXTRA_LAW_TEST)
+    set(extra_law_dir ${CMAKE_CURRENT_SOURCE_DIR}/extra_law)
+    set(extra_law_sources ${TDEM_LAW_SOURCES})
+    list(FILTER extra_law_sources EXCLUDE REGEX "/workflow/(Benchmark|Reproduce|DenseBed)\\.cpp$")
+    add_library(tdem_lib_extra_law STATIC ${extra_law_sources} $<TARGET_OBJECTS:tdem_law_free>)
+    tdem_library_settings(tdem_lib_extra_law)
+    target_compile_definitions(tdem_lib_extra_law PUBLIC
+        TDEM_EXTRA_CONDUCTANCE_LAW_HEADER="${extra_law_dir}/RegisterSpreadingLaw.hpp")
+    add_executable(tdem_extra_law_tests ${extra_law_dir}/ExtraLawTest.cpp
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/validation/thermal/LawRegistryTest.cpp)
+    target_link_libraries(tdem_extra_law_tests PRIVATE tdem_lib_extra_law GTest::gtest_main tdem_warnings)
+    target_compile_definitions(tdem_extra_law_tests PRIVATE
+        TDEM_EXTRA_LAW_REFERENCE_HEADER="${extra_law_dir}/SpreadingReference.hpp"
+        TDEM_EXTRA_LAW_DOCS="${extra_law_dir}/case-file-rows.md")
+    gtest_discover_tests(tdem_extra_law_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "ExtraLawBuild."
+                         PROPERTIES LABELS unit ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+    # The list above is made when cmake runs; this fails when an include added since has changed it.
+    list(JOIN TDEM_LAW_SOURCES "," law_sources)
+    add_test(NAME Architecture.ExtraLawBuildCompilesEverySourceOfTheRegistry
+             COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/src
+                     -DHEADER=tdem/thermal/ConductanceLaw.hpp "-DEXPECTED=${law_sources}" -P
+                     ${PROJECT_SOURCE_DIR}/cmake/IncludersOf.cmake)
+    set_tests_properties(Architecture.ExtraLawBuildCompilesEverySourceOfTheRegistry
+                         PROPERTIES LABELS unit)
+endif()
