@@ -8,13 +8,16 @@ endif()
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
 
 # The readers and the layers below io/ (ARCHITECTURE.md, "Layers"), not the whole library: no
-# analysis/ and no workflow/. The DEM solver is there for the checkpoint seed, which is written
-# from a solver.
-set(reader_layers core geometry contact neighbor thermal solver config io)
+# analysis/ and no workflow/, and of solver/ only the DEM step and what it calls (a checkpoint is
+# written from a solver); the sparse heat solvers (Eigen) would only cost build time.
+set(reader_layers core geometry contact neighbor thermal config io)
 set(reader_sources)
 foreach(layer IN LISTS reader_layers)
     file(GLOB layer_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tdem/${layer}/*.cpp)
     list(APPEND reader_sources ${layer_sources})
+endforeach()
+foreach(source DemSolver ContactConduction HealthCheck HeatBalance)
+    list(APPEND reader_sources ${PROJECT_SOURCE_DIR}/src/tdem/solver/${source}.cpp)
 endforeach()
 add_library(tdem_fuzz_readers STATIC ${reader_sources})
 target_include_directories(tdem_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR}/src)
