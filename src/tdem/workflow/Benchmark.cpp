@@ -5,6 +5,8 @@
 #include "tdem/solver/ContactConduction.hpp"
 #include "tdem/solver/DemSolver.hpp"
 #include "tdem/workflow/DenseBed.hpp"
+#include "tdem/workflow/Progress.hpp"
+#include "tdem/workflow/Progress.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -101,7 +103,7 @@ Repeat runOnce(const DenseBed& bed, double dt, const BenchmarkOptions& options) 
     const auto start = std::chrono::steady_clock::now();
     solver.run(steps);
     Repeat r;
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.seconds = secondsSince(start);
     r.rebuilds = solver.neighbors().builds() - builds_before;
     r.entries_per_particle =
         static_cast<double>(solver.neighbors().pairEntries()) / static_cast<double>(p.size());

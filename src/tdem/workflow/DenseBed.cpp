@@ -9,6 +9,7 @@
 #include "tdem/neighbor/ContactSearch.hpp"
 #include "tdem/solver/DemSolver.hpp"
 #include "tdem/workflow/Insertion.hpp"
+#include "tdem/workflow/Progress.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -20,10 +21,6 @@
 
 namespace tdem {
 namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 double kineticEnergyPerParticle(const Particles& p) {
     return p.kineticEnergy() / static_cast<double>(p.size());

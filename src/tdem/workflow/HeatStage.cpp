@@ -240,8 +240,7 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
         runTransient(in, bed, dir, progress, summary);
     }
     summary["probe_steady_temperature"] = probe_steady;
-    summary["wall_time_s"] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary["wall_time_s"] = secondsSince(start);
     writeParticlesCsv(dir / "state.csv", bed);
     writeJsonFile(dir / "summary.json", summary);
     return summary;

@@ -111,7 +111,7 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
         study[std::string(stage.name())] = stage.run(context, k == first ? from : nullptr);
     }
     study["plate_z"] = plateHeight(bed.walls);
-    study["wall_time_s"] = std::chrono::duration<double>(Clock::now() - run_start).count();
+    study["wall_time_s"] = secondsSince(run_start);
     writeJsonFile(out / "summary.json", study);
     if (config.output.plots && !options.no_plots) {
         plotOutputs(out, options.quiet);

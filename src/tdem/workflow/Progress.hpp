@@ -7,6 +7,11 @@
 
 namespace tdem {
 
+/// Wall-clock seconds since `start` (the summaries' wall_time_s).
+inline double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 /// Progress of a long stage on stderr: stage, simulated time, percent, ETA, steps per second.
 /// On a terminal one line is rewritten in place; otherwise a plain line is printed every
 /// `plain_interval_s` seconds (logs stay readable). Quiet mode prints nothing.

@@ -270,8 +270,7 @@ void reproduceStudy(const std::string& scale, const RunOptions& options) {
     }
 
     const StudyFits fits = writeStudyTable(beds, run.output_dir / "study.csv");
-    const double wall_time =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double wall_time = secondsSince(start);
     const std::string md =
         reportClaims(scale, config, beds, fits, scale_to_paper, wall_time) + reportBeds(beds);
     writeFileAtomic(run.output_dir / "report.md", md);

@@ -18,10 +18,6 @@ namespace {
 
 constexpr std::string_view kSavedBeds = "targets_reached";
 
-double secondsSince(Clock::time_point start) {
-    return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
 std::string indexed(std::string_view name, std::size_t k) {
     return fmt::format("{}_{}", name, k);
 }
@@ -76,11 +72,12 @@ CheckpointValues CompressProgress::toCheckpoint(const CompressResult& so_far) {
 }
 
 CompressResult CompressProgress::fromCheckpoint(const CheckpointHeader& header,
-                                                std::span<const double> target_pressures) {
+                                                std::span<const double> target_pressures,
+                                                double now) {
     CompressResult state;
     state.touched = header.progressValue("touched").value_or(0.0) != 0.0;
     state.first_contact_plate_z = header.progressValue("first_contact_plate_z").value_or(0.0);
-    state.start_time = header.progressValue("start_time").value_or(0.0);
+    state.start_time = header.progressValue("start_time").value_or(now);
     const std::vector<double> plate_z = savedPlateHeights(header);
     for (std::size_t k = 0; k < plate_z.size() && k < target_pressures.size(); ++k) {
         const auto value = [&](std::string_view name) {
@@ -124,10 +121,8 @@ void CompressStage::skip(RunContext& context, const CheckpointHeader& resumed) {
 }
 
 CompressResult CompressStage::restore(RunContext& context, const CheckpointHeader& resumed) const {
-    CompressResult state = CompressProgress::fromCheckpoint(resumed, m_settings.target_pressures);
-    if (!resumed.progressValue("start_time")) {
-        state.start_time = context.solver.time();
-    }
+    CompressResult state = CompressProgress::fromCheckpoint(resumed, m_settings.target_pressures,
+                                                            context.solver.time());
     const CsvTable curve = readCsvTable(context.out / name() / "plate.csv");
     for (std::size_t r = 0; r < curve.rows() && curve.at(r, 0) <= context.solver.time(); ++r) {
         state.plate_curve.push_back(

@@ -12,9 +12,10 @@ namespace tdem {
 /// first contact. The plate curve itself is in DIR/compress/plate.csv, written just before.
 struct CompressProgress {
     static CheckpointValues toCheckpoint(const CompressResult& so_far);
-    /// The stage's state without its plate curve.
+    /// The stage's state without its plate curve; `now` is its start time when the checkpoint
+    /// has none.
     static CompressResult fromCheckpoint(const CheckpointHeader& header,
-                                         std::span<const double> target_pressures);
+                                         std::span<const double> target_pressures, double now);
 };
 
 /// The plate heights of the beds saved so far, as compress and heat checkpoints both keep them

@@ -119,8 +119,7 @@ Json HeatStage::run(RunContext& context, const CheckpointHeader* resumed) {
     }
     Json summary = Json::object();
     summary["beds"] = heated;
-    summary["wall_time_s"] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary["wall_time_s"] = secondsSince(start);
     context.checkpointer.finished(name(), HeatProgress{beds.size()}.toCheckpoint(beds));
     return summary;
 }

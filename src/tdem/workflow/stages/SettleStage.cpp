@@ -50,8 +50,7 @@ Json SettleStage::run(RunContext& context, const CheckpointHeader* resumed) {
     summary["time"] = result.time;
     summary["steps"] = result.steps;
     summary["kinetic_energy_per_particle"] = result.kinetic_energy_per_particle;
-    summary["wall_time_s"] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary["wall_time_s"] = secondsSince(start);
     output.save(solver, summary);
     context.checkpointer.finished(name());
     return summary;

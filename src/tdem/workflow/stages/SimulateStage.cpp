@@ -44,8 +44,7 @@ Json SimulateStage::run(RunContext& context, const CheckpointHeader* resumed) {
     summary["time"] = solver.time();
     summary["kinetic_energy_per_particle"] =
         particles.kineticEnergy() / static_cast<double>(particles.localCount());
-    summary["wall_time_s"] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary["wall_time_s"] = secondsSince(start);
     output.save(solver, summary);
     context.checkpointer.finished(name());
     return summary;
