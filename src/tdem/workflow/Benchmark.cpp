@@ -6,7 +6,6 @@
 #include "tdem/solver/DemSolver.hpp"
 #include "tdem/workflow/DenseBed.hpp"
 #include "tdem/workflow/Progress.hpp"
-#include "tdem/workflow/Progress.hpp"
 
 #include <algorithm>
 #include <bit>
