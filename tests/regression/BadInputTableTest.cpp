@@ -7,6 +7,7 @@
 
 #include "../unit/ErrorMessage.hpp"
 #include "../unit/io/TestFiles.hpp"
+#include "ShortRuns.hpp"
 #include "tdem/io/Checkpoint.hpp"
 
 #include <cstdlib>
@@ -43,14 +44,8 @@ struct BadInput {
 constexpr const char* kRun = "run case.toml -o {out} -q -j 1";
 
 /// A case that reads its bed from bed.csv and runs briefly (if the bed were accepted).
-constexpr const char* kBedCase = R"([container]
-type = "none"
-[particles]
-file = "bed.csv"
-[simulate]
-duration = 1e-4
-)";
-constexpr const char* kGoodBed = "x,y,z,radius\n0,0,0.001,0.001\n0.003,0,0.001,0.001\n";
+constexpr const char* kBedCase = test::kShortRunCase;
+constexpr const char* kGoodBed = test::kShortRunBed;
 
 /// A valid checkpoint of a tiny bed: the checkpoint fuzz target's seed, written by
 /// fuzz/CheckpointSeed.cpp. A corrupt checkpoint is refused before it is compared with the case.
@@ -82,6 +77,11 @@ void flippedByteCheckpoint(const fs::path& folder, Invocation&) {
     std::string bytes = validCheckpoint();
     bytes[bytes.size() / 2] ^= 0x10;
     putCheckpoint(folder, bytes);
+}
+
+/// A whole checkpoint, of another case (the seed's tiny bed).
+void otherCaseCheckpoint(const fs::path& folder, Invocation&) {
+    putCheckpoint(folder, validCheckpoint());
 }
 
 void textCheckpoint(const fs::path& folder, Invocation&) {
@@ -221,18 +221,27 @@ const BadInput bad_inputs[] = {
     {"TruncatedCheckpoint",
      {{"case.toml", kBedCase}, {"bed.csv", kGoodBed}},
      "run case.toml -o {out} -q -j 1 --resume",
-     {kCheckpointName, "truncated", "no valid checkpoint in out/checkpoints"},
+     {kCheckpointName, "truncated", "no valid checkpoint in out/checkpoints",
+      "none reads back whole", "move them aside"},
      truncatedCheckpoint},
     {"CorruptCheckpoint",
      {{"case.toml", kBedCase}, {"bed.csv", kGoodBed}},
      "run case.toml -o {out} -q -j 1 --resume",
-     {kCheckpointName, "checksum mismatch", "no valid checkpoint in out/checkpoints"},
+     {kCheckpointName, "checksum mismatch", "no valid checkpoint in out/checkpoints",
+      "none reads back whole", "move them aside"},
      flippedByteCheckpoint},
     {"TextAsCheckpoint",
      {{"case.toml", kBedCase}, {"bed.csv", kGoodBed}},
      "run case.toml -o {out} -q -j 1 --resume",
-     {kCheckpointName, "not a tdem checkpoint", "no valid checkpoint in out/checkpoints"},
+     {kCheckpointName, "not a tdem checkpoint", "no valid checkpoint in out/checkpoints",
+      "none reads back whole", "move them aside"},
      textCheckpoint},
+    {"CheckpointOfAnotherCase",
+     {{"case.toml", kBedCase}, {"bed.csv", kGoodBed}},
+     "run case.toml -o {out} -q -j 1 --resume",
+     {std::string("out/checkpoints/") + kCheckpointName, "the case has changed since",
+      "without --resume"},
+     otherCaseCheckpoint},
     // Output folders.
     {"UnwritableOutputFolder",
      {{"case.toml", kBedCase}, {"bed.csv", kGoodBed}},

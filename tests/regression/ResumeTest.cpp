@@ -1,6 +1,8 @@
 // Reliability: a run killed with SIGKILL (no chance to clean up) and continued with --resume ends
-// in exactly the state of an uninterrupted run, bit for bit (same thread count).
+// in exactly the state of an uninterrupted run, bit for bit (same thread count); one killed
+// before its first checkpoint starts again from the beginning.
 
+#include "ShortRuns.hpp"
 #include "tdem/core/Error.hpp"
 #include "tdem/io/Checkpoint.hpp"
 
@@ -163,6 +165,40 @@ initial_temperature = 300.0
 )");
     expectResumedRunMatches(coupled, "compress",
                             {"heat/heat.csv", "heat/summary.json", "compress/p0.1/state.csv"});
+}
+
+// A requeued batch job killed before its first checkpoint (the default interval is 600 s) runs
+// again with the same --resume: it is told there is no checkpoint and starts from the beginning,
+// ending where a run without --resume ends. A first checkpoint cut short by the kill (its
+// temporary name) is not a checkpoint.
+TEST(ResumeWithoutACheckpoint, StartsFromTheBeginningAndSaysSo) {
+    const fs::path root =
+        fs::temp_directory_path() / ("tdem-resume-none-" + std::to_string(::getpid()));
+    fs::remove_all(root);
+    const fs::path fresh = root / "fresh";
+    const fs::path requeued = root / "requeued";
+    const fs::path cut_short =
+        requeued / "out/checkpoints/checkpoint-00000000000000000417.tdemckpt";
+    for (const fs::path& dir : {fresh, requeued}) {
+        fs::create_directories(dir);
+        std::ofstream(dir / "case.toml")
+            << tdem::test::kShortRunCase << "[output]\ndir = \"out\"\n";
+        std::ofstream(dir / "bed.csv") << tdem::test::kShortRunBed;
+    }
+    fs::create_directories(cut_short.parent_path());
+    std::ofstream(cut_short.string() + ".tmp-4242") << "half a checkpoint";
+    ASSERT_EQ(runTdem(fresh, false), 0) << slurp(fresh / "log.txt");
+
+    ASSERT_EQ(runTdem(requeued, true), 0) << slurp(requeued / "log.txt");
+    EXPECT_NE(slurp(requeued / "log.txt")
+                  .find("--resume: no checkpoint in out/checkpoints yet; starting from the "
+                        "beginning"),
+              std::string::npos)
+        << slurp(requeued / "log.txt");
+    const std::string expected = slurp(fresh / "out/simulate/state.csv");
+    ASSERT_FALSE(expected.empty());
+    EXPECT_EQ(slurp(requeued / "out/simulate/state.csv"), expected);
+    fs::remove_all(root);
 }
 
 // Killed while settling (after its first periodic checkpoint), while compressing (after the

@@ -20,15 +20,27 @@ Checkpointer::Checkpointer(fs::path folder, std::string case_toml, const OutputC
       m_interval_s(output.checkpoint_interval), m_every_steps(output.checkpoint_steps),
       m_solver(solver), m_last_time(Clock::now()), m_last_step(solver.stepCount()) {}
 
-CheckpointHeader Checkpointer::resume(DemSolver& solver) {
-    const auto file =
-        newestValidCheckpoint(m_folder, [](const fs::path& skipped, const std::string& why) {
+std::optional<CheckpointHeader> Checkpointer::resume(DemSolver& solver) {
+    std::size_t damaged = 0;
+    const auto file = newestValidCheckpoint(
+        m_folder, [&damaged](const fs::path& skipped, const std::string& why) {
+            ++damaged;
             fmt::print(stderr, "tdem: skipping checkpoint {}: {}\n", skipped.string(), why);
         });
+    if (!file && damaged == 0) {
+        // Killed before its first checkpoint (a requeued batch job): nothing to lose, so start
+        // from the beginning, as GROMACS's -cpi does, rather than make the job script branch.
+        fmt::print(stderr, "tdem: --resume: no checkpoint in {} yet; starting from the beginning\n",
+                   m_folder.string());
+        return std::nullopt;
+    }
     if (!file) {
-        throw Error(fmt::format("--resume: no valid checkpoint in {}; run without --resume to "
-                                "start afresh",
-                                m_folder.string()));
+        // Damaged files are real work that a fresh run would bury: refuse, change nothing.
+        throw Error(fmt::format(
+            "--resume: no valid checkpoint in {}: {} checkpoint file(s) there, none reads back "
+            "whole (see above); nothing was changed. Restore a good copy, or move them aside to "
+            "start afresh",
+            m_folder.string(), damaged));
     }
     if (readCheckpointHeader(*file).case_toml != m_case_toml) {
         throw Error(fmt::format("--resume: the case has changed since {} was written; run the "

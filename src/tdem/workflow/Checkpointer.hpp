@@ -30,8 +30,10 @@ public:
                  const DemSolver& solver);
 
     /// Restores `solver` from the newest valid checkpoint (skipping damaged ones with a note on
-    /// stderr) and returns its header. tdem::Error when there is none or the case has changed.
-    CheckpointHeader resume(DemSolver& solver);
+    /// stderr) and returns its header. nullopt, with a note on stderr, when the folder holds no
+    /// checkpoint file at all (the run starts from the beginning); tdem::Error when it holds
+    /// only damaged ones or the case has changed.
+    std::optional<CheckpointHeader> resume(DemSolver& solver);
 
     void addContributor(Contributor contributor);
 
