@@ -14,6 +14,10 @@ double neighborSkin(const SimulationConfig& simulation, double max_radius) noexc
     return simulation.neighbor_skin ? *simulation.neighbor_skin : 0.02 * max_radius;
 }
 
+std::vector<double> defaultProfileTimes(double duration) {
+    return {duration / 200.0, duration / 40.0, duration / 10.0, duration / 2.0};
+}
+
 double insertionHeight(std::size_t count, double radius, double cylinder_radius,
                        double solid_fraction) noexcept {
     const double reach = cylinder_radius - radius;

@@ -115,6 +115,11 @@ struct CompressConfig {
     double record_interval = 1.0e-4; ///< simulated time between plate.csv rows [s]
 };
 
+/// heat.profile_times when the case names none: duration / 200, / 40, / 10 and / 2, so that a
+/// short heat case is not refused about a key it never wrote; for the default 2000 s these are
+/// 10, 50, 200 and 1000 s exactly (an integer quotient is exact).
+std::vector<double> defaultProfileTimes(double duration);
+
 /// [heat]: stage — conduction through the bed (docs/models.md, "Thermal model").
 struct HeatConfig {
     /// false: heat each saved (static) bed after the DEM stages. true: advance temperatures during
@@ -134,8 +139,9 @@ struct HeatConfig {
     /// Heat step [s]; explicit: must be below the stability bound (checked). Coupled mode uses
     /// every_n_steps * mechanical dt instead.
     double dt = 0.05;
-    /// Times at which profile.csv rows are written [s]: ascending, in [0, duration].
-    std::vector<double> profile_times{10.0, 50.0, 200.0, 1000.0};
+    /// Times at which profile.csv rows are written [s]: ascending, in [0, duration]. The case
+    /// reader gives a section without the key defaultProfileTimes(its duration).
+    std::vector<double> profile_times = defaultProfileTimes(duration);
     int bins = 20;               ///< height bins between bottom wall and plate, >= 1
     double probe_interval = 1.0; ///< simulated time between probe.csv rows [s]
     /// Heat released inside every particle [W] (e.g. a reaction or decay heat), >= 0; 0: none.

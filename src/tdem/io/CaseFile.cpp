@@ -482,6 +482,8 @@ void readHeat(Section& s, HeatConfig& c) {
     s.check("duration", c.duration > 0.0, rangeMessage("a duration > 0 [s]", c.duration));
     s.read("dt", c.dt);
     s.check("dt", c.dt > 0.0, rangeMessage("a heat step > 0 [s]", c.dt));
+    // The default follows the duration read just above; the key, when given, replaces it.
+    c.profile_times = defaultProfileTimes(c.duration);
     s.read("profile_times", c.profile_times);
     checkAscending(s, "profile_times", c.profile_times, 0.0, false, "[s]");
     s.check("profile_times", c.profile_times.empty() || c.profile_times.back() <= c.duration,

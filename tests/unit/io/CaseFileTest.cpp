@@ -59,6 +59,23 @@ TEST(CaseFile, SectionsPresentWithoutKeysGiveTheirDefaults) {
     EXPECT_EQ(c.heat->profile_times, (std::vector<double>{10.0, 50.0, 200.0, 1000.0}));
 }
 
+// A short heat case without profile_times gets times inside its duration, not the 2000 s case's
+// 1000 s (which it would be refused for, about a key it never wrote); the written case says them.
+TEST(CaseFile, DefaultProfileTimesFollowTheDuration) {
+    const CaseConfig one = parseCaseString("[heat]\nduration = 1.0\n");
+    EXPECT_EQ(one.heat->profile_times, (std::vector<double>{0.005, 0.025, 0.1, 0.5}));
+    const CaseConfig twenty = parseCaseString("[heat]\nduration = 20.0\n");
+    EXPECT_EQ(twenty.heat->profile_times, (std::vector<double>{0.1, 0.5, 2.0, 10.0}));
+    const std::string written = toToml(one);
+    EXPECT_NE(written.find("profile_times = [0.005, 0.025, 0.1, 0.5]"), std::string::npos)
+        << written;
+    EXPECT_EQ(parseCaseString(written).heat->profile_times, one.heat->profile_times);
+    // Given, the key wins over the default.
+    EXPECT_EQ(
+        parseCaseString("[heat]\nduration = 1.0\nprofile_times = [0.25]\n").heat->profile_times,
+        (std::vector<double>{0.25}));
+}
+
 TEST(CaseFile, ReadsEveryKindOfValue) {
     const CaseConfig c = parseCaseString(R"(
 [material]
@@ -223,6 +240,10 @@ const BadCase bad_cases[] = {
      "[heat]\nduration = 100.0\nprofile_times = [10.0, 200.0]\n",
      3,
      {"'heat.profile_times'", "<= heat.duration"}},
+    {"profile time past a short duration",
+     "[heat]\nduration = 1.0\nprofile_times = [0.5, 1000.0]\n",
+     3,
+     {"'heat.profile_times'", "expected times <= heat.duration = 1 [s], got 1000"}},
     {"lambda for another law",
      "[heat]\nmodel = \"ott\"\nlambda = -0.7\n",
      3,
