@@ -2,6 +2,8 @@
 // installed tdem plots with the script installed beside it (not the source tree's), and
 // `--no-plots` or `output.plots = false` leave no PNG behind.
 
+#include "ShortRuns.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -15,22 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kCase = R"([material]
-youngs_modulus = 5.0e8
-[container]
-radius = 0.01
-height = 0.1
-[particles]
-count = 30
-seed = 2
-[settle]
-max_time = 0.02
-min_time = 0.01
-[heat]
-solver = "steady"
-[output]
-dir = "out"
-)";
+const std::string kCase = std::string(test::kFallingBedCase) + "[output]\ndir = \"out\"\n";
 
 bool havePythonMatplotlib() {
     static const bool available =

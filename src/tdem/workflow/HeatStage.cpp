@@ -15,6 +15,7 @@
 #include "tdem/solver/HeatStability.hpp"
 #include "tdem/solver/HeatSteady.hpp"
 #include "tdem/thermal/ConductanceGraph.hpp"
+#include "tdem/thermal/WallPath.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -175,6 +176,34 @@ void runTransient(const TransientInputs& in, Particles& bed, const std::filesyst
     summary["source_heat_in"] = balance.source_heat_in;
 }
 
+/// Refuses a bed with no chain of contacts from the floor to the plate: its steady heat flow is
+/// 0, so kappa_eff, gamma and tau would be round-off (a plate set above an imported bed, touching
+/// one loose sphere, gave kappa_eff = -1.2e-13 W/m/K and no word).
+void requireWallPath(const CaseConfig& config, const ConductanceGraph& graph, const Particles& bed,
+                     std::size_t bottom, std::size_t top, double plate_z,
+                     const std::filesystem::path& dir) {
+    const WallPath path = wallPath(graph.particleCount(), graph.pairFirst(), graph.pairSecond(),
+                                   graph.wallLinkParticle(), graph.wallLinkWall(), bottom, top);
+    if (path.exists()) {
+        return;
+    }
+    double bed_top = 0.0;
+    for (std::size_t i = 0; i < bed.localCount(); ++i) {
+        bed_top = std::max(bed_top, bed.position[i].z + bed.radius[i]);
+    }
+    throw Error(
+        ErrorContext{config.source.string(), 0, ""},
+        fmt::format("heat stage ({}): no conducting path between the bottom wall and the plate at "
+                    "z = {:.6g} m: spheres touching the bottom wall: {}, touching the plate: {}, "
+                    "connected to both through contacts: {}; so no heat can flow from one to the "
+                    "other (kappa_eff would be 0). Put the plate on the bed: compress the bed "
+                    "first (a [compress] section), or, for an imported bed, set "
+                    "container.plate_z a little below its top (the highest sphere reaches z = "
+                    "{:.6g} m)",
+                    (dir.has_filename() ? dir : dir.parent_path()).string(), plate_z,
+                    path.touching_first, path.touching_second, path.connected, bed_top));
+}
+
 } // namespace
 
 Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
@@ -198,6 +227,9 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
     const HeatSettings settings = heatSettings(heat);
     ConductanceGraph graph;
     graph.build(bed, materials, pairs, wall_contacts, conditions, settings.conductance);
+    const std::size_t bottom = *walls.find("bottom");
+    const std::size_t top = *walls.find("plate");
+    requireWallPath(config, graph, bed, bottom, top, plate_z, dir);
 
     const double length = plate_z;
     const double area = std::numbers::pi * config.container.radius * config.container.radius;
@@ -209,8 +241,6 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
     // The steady network first: kappa_eff and the steady temperatures tau needs.
     Particles steady_bed = bed;
     const SteadyState steady = solveSteadyState(steady_bed, graph);
-    const std::size_t bottom = *walls.find("bottom");
-    const std::size_t top = *walls.find("plate");
     const double delta_t = heat.bottom_temperature - heat.top_temperature;
     Json summary = Json::object();
     summary["model"] = conductanceLawName(settings.conductance.law);

@@ -1,0 +1,124 @@
+// A heat case whose plate touches no chain of contacts from the floor (a plate set a little above
+// an imported bed, on one loose sphere) once printed nothing and reported kappa_eff = -1.2e-13
+// W/m/K. `tdem run` must refuse it before heating, with the counts and what to do; the same bed
+// with the loose sphere resting on the layer below conducts. Both cases give heat.duration = 1 s
+// and no profile_times: the default times follow the duration.
+
+#include "../unit/ErrorMessage.hpp"
+#include "../unit/io/TestFiles.hpp"
+#include "ShortRuns.hpp"
+#include "tdem/io/CaseFile.hpp"
+#include "tdem/io/Csv.hpp"
+#include "tdem/io/Json.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fmt/core.h>
+#include <gtest/gtest.h>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace tdem {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kRadius = 0.002;
+constexpr double kOverlap = 1e-6; // each contact's, small against the radius
+
+/// Two spheres side by side on the floor, touching; a third above the first, `gap` [m] clear of
+/// it (a negative gap: pressing on it), and the plate pressing on the third.
+struct Bed {
+    double gap;
+    double floor_z = kRadius - kOverlap;
+    double top_z() const { return floor_z + 2.0 * kRadius + gap; }
+    double plate_z() const { return top_z() + kRadius - kOverlap; }
+
+    std::string csv() const {
+        return fmt::format(
+            "x,y,z,radius\n0,0,{0:.17g},{3}\n{1:.17g},0,{0:.17g},{3}\n0,0,{2:.17g},{3}\n", floor_z,
+            2.0 * kRadius - kOverlap, top_z(), kRadius);
+    }
+    std::string caseText() const {
+        return fmt::format(R"([container]
+radius = 0.01
+plate_z = {:.17g}
+[particles]
+file = "bed.csv"
+[heat]
+duration = 1.0
+[output]
+dir = "out"
+plots = false
+)",
+                           plate_z());
+    }
+};
+
+/// Runs `tdem run case.toml` in `dir`; returns the exit status, the output in dir/log.txt.
+int runTdem(const test::TempDir& dir) {
+    const std::string command = "cd '" + dir.path().string() +
+                                "' && '" TDEM_BINARY "' run case.toml -q -j 1 > log.txt 2>&1";
+    return std::system(command.c_str());
+}
+
+int runTdem(const test::TempDir& dir, const Bed& bed) {
+    test::writeText(dir / "bed.csv", bed.csv());
+    test::writeText(dir / "case.toml", bed.caseText());
+    return runTdem(dir);
+}
+
+TEST(NoConductingPath, APlateOnALooseSphereIsAnErrorWithTheCounts) {
+    const test::TempDir dir("no-path");
+    const int status = runTdem(dir, Bed{5e-4});
+    const std::string log = test::readText(dir / "log.txt");
+    EXPECT_NE(status, 0) << log;
+    EXPECT_EQ(log.find("unexpected error"), std::string::npos) << log;
+    for (const char* part :
+         {"case.toml: heat stage (out/heat): no conducting path between the bottom wall and the "
+          "plate",
+          "spheres touching the bottom wall: 2, touching the plate: 1, connected to both through "
+          "contacts: 0",
+          "kappa_eff would be 0", "[compress]", "container.plate_z"}) {
+        test::expectContains(log, part);
+    }
+    EXPECT_FALSE(fs::exists(dir / "out/heat/summary.json")) << "a result was reported";
+}
+
+// tdem's own bed heated as it was left, with no compression: the plate sits at the top of the
+// highest sphere and touches nothing (and these 30 spheres have not even reached the floor).
+// Before this check it reported kappa_eff = 0 with 30 floating particles.
+TEST(NoConductingPath, AnUncompressedBedIsAnErrorThatSaysCompressFirst) {
+    const test::TempDir dir("uncompressed");
+    test::writeText(dir / "case.toml",
+                    std::string(test::kFallingBedCase) +
+                        "[heat]\nsolver = \"steady\"\n[output]\ndir = \"out\"\n");
+    const int status = runTdem(dir);
+    const std::string log = test::readText(dir / "log.txt");
+    EXPECT_NE(status, 0) << log;
+    test::expectContains(log, "no conducting path between the bottom wall and the plate");
+    test::expectContains(log, "touching the plate: 0, connected to both through contacts: 0");
+    test::expectContains(log, "compress the bed first (a [compress] section)");
+    EXPECT_FALSE(fs::exists(dir / "out/heat/summary.json")) << "a result was reported";
+}
+
+TEST(NoConductingPath, TheLooseSphereRestingOnTheLayerConductsWithDefaultTimesInTheDuration) {
+    const test::TempDir dir("path");
+    ASSERT_EQ(runTdem(dir, Bed{-kOverlap}), 0) << test::readText(dir / "log.txt");
+    const Json summary = readJsonFile(dir / "out/heat/summary.json");
+    EXPECT_GT(summary.number("kappa_eff"), 0.0);
+    EXPECT_GT(summary.number("steady_heat_flow_bottom"), 0.0);
+
+    const std::vector<double> expected{0.005, 0.025, 0.1, 0.5}; // 1 s / 200, 40, 10, 2
+    EXPECT_EQ(loadCaseFile(dir / "out/case.toml").heat->profile_times, expected);
+    const CsvTable profile = readCsvTable(dir / "out/heat/profile.csv");
+    std::set<double> times;
+    for (std::size_t row = 0; row < profile.rows(); ++row) {
+        times.insert(profile.at(row, 0));
+    }
+    EXPECT_EQ(std::vector<double>(times.begin(), times.end()), expected);
+}
+
+} // namespace
+} // namespace tdem
