@@ -10,6 +10,11 @@ function(tdem_add_test_suite label)
     endif()
     set(target tdem_${label}_tests)
     add_executable(${target} ${sources})
+    # A few files to a translation unit (CMake's unity build): compiled one by one, each test file
+    # spends most of its time on the same headers and templates (GoogleTest, fmt, the library's).
+    # So a name at file scope must be unique across the suite's folder, anonymous namespace or not:
+    # a clash is a compile error ("redefinition of ..."); give the name a word from the file.
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
     target_link_libraries(${target} PRIVATE tdem::lib GTest::gtest_main tdem_warnings)
     target_compile_definitions(${target} PRIVATE TDEM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                  TDEM_BINARY="$<TARGET_FILE:tdem>")
@@ -67,6 +72,7 @@ if(TDEM_EXTRA_LAW_TEST)
     list(FILTER extra_law_sources EXCLUDE REGEX "/workflow/(Benchmark|Reproduce|DenseBed)\\.cpp$")
     add_library(tdem_lib_extra_law STATIC ${extra_law_sources} $<TARGET_OBJECTS:tdem_law_free>)
     tdem_library_settings(tdem_lib_extra_law)
+    set_target_properties(tdem_lib_extra_law PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
     target_compile_definitions(tdem_lib_extra_law PUBLIC
         TDEM_EXTRA_CONDUCTANCE_LAW_HEADER="${extra_law_dir}/RegisterSpreadingLaw.hpp")
     add_executable(tdem_extra_law_tests ${extra_law_dir}/ExtraLawTest.cpp

@@ -22,18 +22,18 @@ namespace {
 static_assert(std::variant_size_v<ConductanceLaw> == 5);
 static_assert(std::is_same_v<std::variant_alternative_t<4, ConductanceLaw>, SpreadingLaw>);
 
-constexpr double radius = 0.002;
-constexpr double kappa = 205.0; // [material] conductivity default
+constexpr double extra_radius = 0.002;
+constexpr double kappa_extra = 205.0; // [material] conductivity default
 constexpr double bottom_overlap = 2e-6;
-constexpr double pair_overlap = 3e-6;
+constexpr double extra_pair_overlap = 3e-6;
 constexpr double plate_overlap = 1e-6;
 constexpr double spreading_factor = 0.35; // not the default (0.3)
 
 /// Two spheres on the axis, the lower on the bottom wall, the upper under the plate.
 struct Chain {
-    double z1 = radius - bottom_overlap;
-    double z2 = z1 + 2.0 * radius - pair_overlap;
-    double plate_z = z2 + radius - plate_overlap;
+    double z1 = extra_radius - bottom_overlap;
+    double z2 = z1 + 2.0 * extra_radius - extra_pair_overlap;
+    double plate_z = z2 + extra_radius - plate_overlap;
 };
 
 std::string chainCase(const Chain& chain) {
@@ -57,10 +57,11 @@ top_temperature = 400.0
 // R / 2 for the pair, each body contributing c / (kappa a).
 double chainHeatFlow() {
     const auto r = [](double effective_radius, double overlap) {
-        return spreading_factor / (kappa * std::sqrt(2.0 * effective_radius * overlap));
+        return spreading_factor / (kappa_extra * std::sqrt(2.0 * effective_radius * overlap));
     };
-    const double resistance =
-        r(radius, bottom_overlap) + 2.0 * r(0.5 * radius, pair_overlap) + r(radius, plate_overlap);
+    const double resistance = r(extra_radius, bottom_overlap) +
+                              2.0 * r(0.5 * extra_radius, extra_pair_overlap) +
+                              r(extra_radius, plate_overlap);
     return (500.0 - 400.0) / resistance;
 }
 
@@ -69,7 +70,7 @@ TEST(ExtraLaw, ACaseNamingItIsCheckedAndRunsToItsConductance) {
     const Chain chain;
     test::writeText(dir / "bed.csv",
                     fmt::format("x, y, z, radius\n0, 0, {:.17g}, {}\n0, 0, {:.17g}, {}\n", chain.z1,
-                                radius, chain.z2, radius));
+                                extra_radius, chain.z2, extra_radius));
     test::writeText(dir / "case.toml", chainCase(chain));
 
     const CaseConfig config = loadCaseFile(dir / "case.toml");

@@ -17,7 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kCase = std::string(test::kFallingBedCase) + "[output]\ndir = \"out\"\n";
+const std::string kInstallCase = std::string(test::kFallingBedCase) + "[output]\ndir = \"out\"\n";
 
 bool havePythonMatplotlib() {
     static const bool available =
@@ -63,7 +63,7 @@ protected:
 };
 
 TEST_F(Plots, NoPlotsFlagLeavesNoPng) {
-    ASSERT_EQ(run(TDEM_BINARY, kCase, "--no-plots"), 0) << log();
+    ASSERT_EQ(run(TDEM_BINARY, kInstallCase, "--no-plots"), 0) << log();
     EXPECT_TRUE(fs::exists(m_dir / "out" / "heat" / "summary.json") ||
                 fs::exists(m_dir / "out" / "summary.json"));
     EXPECT_EQ(pngCount(m_dir / "out"), 0u);
@@ -71,7 +71,7 @@ TEST_F(Plots, NoPlotsFlagLeavesNoPng) {
 }
 
 TEST_F(Plots, OutputPlotsFalseLeavesNoPng) {
-    ASSERT_EQ(run(TDEM_BINARY, std::string(kCase) + "plots = false\n", ""), 0) << log();
+    ASSERT_EQ(run(TDEM_BINARY, std::string(kInstallCase) + "plots = false\n", ""), 0) << log();
     EXPECT_EQ(pngCount(m_dir / "out"), 0u);
     EXPECT_EQ(log().find("plotting with"), std::string::npos) << log();
 }
@@ -86,7 +86,7 @@ TEST_F(Plots, InstalledTdemPlotsWithTheScriptInstalledBesideIt) {
     const fs::path tdem = prefix / "bin" / "tdem";
     ASSERT_TRUE(fs::exists(tdem));
     ASSERT_TRUE(fs::exists(prefix / "share" / "tdem" / "cases" / "paper.toml"));
-    ASSERT_EQ(run(tdem.string(), kCase, ""), 0) << log();
+    ASSERT_EQ(run(tdem.string(), kInstallCase, ""), 0) << log();
     const std::string script = (prefix / "share" / "tdem" / "plot.py").string();
     EXPECT_NE(log().find("plotting with " + script), std::string::npos) << log();
     if (havePythonMatplotlib()) {

@@ -24,21 +24,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kRadius = 0.002;
+constexpr double kLooseRadius = 0.002;
 constexpr double kOverlap = 1e-6; // each contact's, small against the radius
 
 /// Two spheres side by side on the floor, touching; a third above the first, `gap` [m] clear of
 /// it (a negative gap: pressing on it), and the plate pressing on the third.
-struct Bed {
+struct LooseBed {
     double gap;
-    double floor_z = kRadius - kOverlap;
-    double top_z() const { return floor_z + 2.0 * kRadius + gap; }
-    double plate_z() const { return top_z() + kRadius - kOverlap; }
+    double floor_z = kLooseRadius - kOverlap;
+    double top_z() const { return floor_z + 2.0 * kLooseRadius + gap; }
+    double plate_z() const { return top_z() + kLooseRadius - kOverlap; }
 
     std::string csv() const {
         return fmt::format(
             "x,y,z,radius\n0,0,{0:.17g},{3}\n{1:.17g},0,{0:.17g},{3}\n0,0,{2:.17g},{3}\n", floor_z,
-            2.0 * kRadius - kOverlap, top_z(), kRadius);
+            2.0 * kLooseRadius - kOverlap, top_z(), kLooseRadius);
     }
     std::string caseText() const {
         return fmt::format(R"([container]
@@ -57,21 +57,21 @@ plots = false
 };
 
 /// Runs `tdem run case.toml` in `dir`; returns the exit status, the output in dir/log.txt.
-int runTdem(const test::TempDir& dir) {
+int runLooseBed(const test::TempDir& dir) {
     const std::string command = "cd '" + dir.path().string() +
                                 "' && '" TDEM_BINARY "' run case.toml -q -j 1 > log.txt 2>&1";
     return std::system(command.c_str());
 }
 
-int runTdem(const test::TempDir& dir, const Bed& bed) {
+int runLooseBed(const test::TempDir& dir, const LooseBed& bed) {
     test::writeText(dir / "bed.csv", bed.csv());
     test::writeText(dir / "case.toml", bed.caseText());
-    return runTdem(dir);
+    return runLooseBed(dir);
 }
 
 TEST(NoConductingPath, APlateOnALooseSphereIsAnErrorWithTheCounts) {
     const test::TempDir dir("no-path");
-    const int status = runTdem(dir, Bed{5e-4});
+    const int status = runLooseBed(dir, LooseBed{5e-4});
     const std::string log = test::readText(dir / "log.txt");
     EXPECT_NE(status, 0) << log;
     EXPECT_EQ(log.find("unexpected error"), std::string::npos) << log;
@@ -94,7 +94,7 @@ TEST(NoConductingPath, AnUncompressedBedIsAnErrorThatSaysCompressFirst) {
     test::writeText(dir / "case.toml",
                     std::string(test::kFallingBedCase) +
                         "[heat]\nsolver = \"steady\"\n[output]\ndir = \"out\"\n");
-    const int status = runTdem(dir);
+    const int status = runLooseBed(dir);
     const std::string log = test::readText(dir / "log.txt");
     EXPECT_NE(status, 0) << log;
     test::expectContains(log, "no conducting path between the bottom wall and the plate");
@@ -105,7 +105,7 @@ TEST(NoConductingPath, AnUncompressedBedIsAnErrorThatSaysCompressFirst) {
 
 TEST(NoConductingPath, TheLooseSphereRestingOnTheLayerConductsWithDefaultTimesInTheDuration) {
     const test::TempDir dir("path");
-    ASSERT_EQ(runTdem(dir, Bed{-kOverlap}), 0) << test::readText(dir / "log.txt");
+    ASSERT_EQ(runLooseBed(dir, LooseBed{-kOverlap}), 0) << test::readText(dir / "log.txt");
     const Json summary = readJsonFile(dir / "out/heat/summary.json");
     EXPECT_GT(summary.number("kappa_eff"), 0.0);
     EXPECT_GT(summary.number("steady_heat_flow_bottom"), 0.0);

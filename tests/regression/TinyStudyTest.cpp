@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kRadius = 0.002;
+constexpr double kStudyRadius = 0.002;
 constexpr double kContainer = 0.01;
 
 /// Reads one number from a summary.json with Debian's python (the format is checked there too).
@@ -97,11 +97,11 @@ TEST_F(TinyStudy, SettledBedStaysInTheContainerWithSmallOverlaps) {
     ASSERT_EQ(bed.size(), 150u);
     // The bottom layer carries the bed: a column of ~8 spheres at E = 5e8 overlaps the floor by
     // (8 m g / (4/3 E* sqrt R))^(2/3) ~ 2e-6 m = 1e-3 R; the walls may be pressed in that much.
-    const double allowed = 1e-2 * kRadius;
+    const double allowed = 1e-2 * kStudyRadius;
     for (std::size_t i = 0; i < bed.size(); ++i) {
         const double r = std::hypot(bed.position[i].x, bed.position[i].y);
-        EXPECT_LE(r + kRadius, kContainer + allowed) << "particle " << i;
-        EXPECT_GE(bed.position[i].z - kRadius, -allowed) << "particle " << i;
+        EXPECT_LE(r + kStudyRadius, kContainer + allowed) << "particle " << i;
+        EXPECT_GE(bed.position[i].z - kStudyRadius, -allowed) << "particle " << i;
     }
     const fs::path summary = s_dir / "out/settle/summary.json";
     EXPECT_LT(jsonNumber(summary, "s['max_relative_overlap']"), 1e-2);

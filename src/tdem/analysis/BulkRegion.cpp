@@ -11,7 +11,7 @@
 namespace tdem {
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 constexpr int gauss_points = 20;
 
 struct GaussLegendre {

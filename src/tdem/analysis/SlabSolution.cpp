@@ -9,7 +9,7 @@
 namespace tdem {
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 // Below this Fourier number the image series needs fewer terms than the Fourier series; at it both
 // need about ten (exp(-m^2 pi^2 0.05) and erfc(n / sqrt(0.05)) reach 1e-16 by m = 9, n = 2).
 constexpr double image_series_below_fourier_number = 0.05;

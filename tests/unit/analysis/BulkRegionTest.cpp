@@ -11,7 +11,7 @@
 namespace tdem {
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 /// Independent volume of a sphere (radius R, axis distance d) inside an infinitely tall cylinder
 /// of radius rho: integrate over the distance s from the sphere's vertical axis, V = int_0^R

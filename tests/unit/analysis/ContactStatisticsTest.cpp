@@ -11,25 +11,25 @@
 namespace tdem {
 namespace {
 
-constexpr double pi = std::numbers::pi;
-constexpr double radius = 0.002;
+using std::numbers::pi;
+constexpr double sphere_radius = 0.002;
 
 /// A block of `cells`^3 unit cells of a cubic lattice (basis in units of the cell edge), z axis
-/// along [001], centred on the origin, spheres of `radius` squeezed by 0.1 % so nearest
+/// along [001], centred on the origin, spheres of `sphere_radius` squeezed by 0.1 % so nearest
 /// neighbours overlap. Contacts by brute force over all pairs, normal from j to i.
-struct Lattice {
+struct AngleLattice {
     Particles particles;
     PairContacts pairs;
 
-    Lattice(const std::vector<Vec3>& basis, double nearest_in_cells, int cells) {
-        const double edge = 2.0 * radius * 0.999 / nearest_in_cells;
+    AngleLattice(const std::vector<Vec3>& basis, double nearest_in_cells, int cells) {
+        const double edge = 2.0 * sphere_radius * 0.999 / nearest_in_cells;
         const double shift = 0.5 * cells * edge;
         for (int a = 0; a < cells; ++a) {
             for (int b = 0; b < cells; ++b) {
                 for (int c = 0; c < cells; ++c) {
                     for (const Vec3& site : basis) {
                         const Vec3 p = (Vec3{double(a), double(b), double(c)} + site) * edge;
-                        particles.add(p - Vec3{shift, shift, shift}, radius);
+                        particles.add(p - Vec3{shift, shift, shift}, sphere_radius);
                     }
                 }
             }
@@ -38,8 +38,8 @@ struct Lattice {
             for (std::uint32_t j = i + 1; j < particles.size(); ++j) {
                 const Vec3 d = particles.position[i] - particles.position[j];
                 const double distance = norm(d);
-                if (distance < 2.0 * radius) {
-                    pairs.push(i, j, 2.0 * radius - distance, d / distance);
+                if (distance < 2.0 * sphere_radius) {
+                    pairs.push(i, j, 2.0 * sphere_radius - distance, d / distance);
                 }
             }
         }
@@ -50,7 +50,7 @@ struct Lattice {
     /// The interior: centres more than one nearest-neighbour distance (plus slack) from the
     /// block's faces, as a cylinder region inscribed in the block.
     BulkRegion interior() const {
-        return BulkRegion{-half_size, half_size, 0.0, 0.0, half_size, 2.5 * radius};
+        return BulkRegion{-half_size, half_size, 0.0, 0.0, half_size, 2.5 * sphere_radius};
     }
 };
 
@@ -75,7 +75,7 @@ TEST(ContactStatistics, ContactAngleIsFoldedPolarAngle) {
 TEST(ContactStatistics, SimpleCubicHasPeaksAtZeroAndRightAngle) {
     // n^3 block: n^2 (n - 1) contacts along each axis, so 1/3 vertical (phi = 0) and 2/3
     // horizontal (phi = pi/2), nothing else.
-    const Lattice lattice(simple_cubic, 1.0, 6);
+    const AngleLattice lattice(simple_cubic, 1.0, 6);
     ASSERT_EQ(lattice.pairs.size(), 3u * 36u * 5u);
     const AngleHistogram h = contactAnglePdf(lattice.pairs, 18);
     EXPECT_EQ(h.samples, lattice.pairs.size());
@@ -93,7 +93,7 @@ TEST(ContactStatistics, SimpleCubicHasPeaksAtZeroAndRightAngle) {
 TEST(ContactStatistics, FaceCentredCubicHasPeaksAtQuarterAndRightAngle) {
     // FCC neighbours (+-1, +-1, 0)/sqrt2 and permutations: with z along [001], 4 of 12 are
     // horizontal (pi/2) and 8 at 45 degrees (n_z = 1/sqrt 2).
-    const Lattice lattice(fcc, std::sqrt(0.5), 4);
+    const AngleLattice lattice(fcc, std::sqrt(0.5), 4);
     // 15 bins put pi/4 mid-bin (with 18 it is a bin edge, and round-off picks the side).
     const AngleHistogram h = contactAnglePdf(lattice.pairs, 15);
     EXPECT_NEAR(shareAt(h, pi / 4) + shareAt(h, pi / 2), 1.0, 1e-14);
@@ -119,7 +119,7 @@ TEST(ContactStatistics, FaceCentredCubicHasPeaksAtQuarterAndRightAngle) {
 
 TEST(ContactStatistics, BodyCentredCubicHasOnePeakAtTheCubeDiagonal) {
     // BCC neighbours (+-1, +-1, +-1)/sqrt3: all at arccos(1/sqrt 3) = 0.9553 rad from e_z.
-    const Lattice lattice(bcc, std::sqrt(3.0) / 2.0, 5);
+    const AngleLattice lattice(bcc, std::sqrt(3.0) / 2.0, 5);
     const AngleHistogram h = contactAnglePdf(lattice.pairs, 90);
     const double angle = std::acos(1.0 / std::sqrt(3.0));
     EXPECT_NEAR(shareAt(h, angle), 1.0, 1e-14);

@@ -12,7 +12,7 @@
 namespace tdem {
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 // Volume of a spherical cap of height h (0 <= h <= 2R), the textbook pi h^2 (3R - h) / 3.
 double capVolume(double radius, double h) {

@@ -14,7 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool havePythonMatplotlib() {
+bool plotScriptCanRun() {
     static const bool available =
         std::system("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null 2>&1") == 0;
     return available;
@@ -33,7 +33,7 @@ int runPlot(const fs::path& dir) {
 }
 
 void writeOutputs(const fs::path& dir) {
-    constexpr double pi = std::numbers::pi;
+    using std::numbers::pi;
     const fs::path heat = dir / "heat" / "p16";
     fs::create_directories(heat);
     fs::create_directories(dir / "compress");
@@ -109,7 +109,7 @@ void writeOutputs(const fs::path& dir) {
 }
 
 TEST(PlotScript, WritesEveryPlot) {
-    if (!havePythonMatplotlib()) {
+    if (!plotScriptCanRun()) {
         GTEST_SKIP() << "/usr/bin/python3 has no matplotlib/numpy";
     }
     const fs::path dir = scratchDirectory("tdem-plot-test-");
@@ -132,7 +132,7 @@ TEST(PlotScript, WritesEveryPlot) {
 }
 
 TEST(PlotScript, MissingDirectoryIsAnErrorAndAnEmptyOneIsNot) {
-    if (!havePythonMatplotlib()) {
+    if (!plotScriptCanRun()) {
         GTEST_SKIP() << "/usr/bin/python3 has no matplotlib/numpy";
     }
     const fs::path dir = scratchDirectory("tdem-plot-empty-");

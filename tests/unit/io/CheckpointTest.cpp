@@ -16,7 +16,7 @@
 namespace tdem {
 namespace {
 
-constexpr double kRadius = 1e-3;
+constexpr double kCheckpointRadius = 1e-3;
 constexpr double kCylinderRadius = 10e-3;
 constexpr std::size_t kCount = 300;
 
@@ -38,8 +38,9 @@ struct FallingBed {
     std::unique_ptr<DemSolver> solver;
 
     explicit FallingBed(std::size_t count = kCount, bool with_plate = true) {
-        const double height = insertionHeight(count, kRadius, kCylinderRadius, 0.3);
-        insertRandomSpheres(particles, count, kRadius, {kCylinderRadius, 0.0, height}, 42);
+        const double height = insertionHeight(count, kCheckpointRadius, kCylinderRadius, 0.3);
+        insertRandomSpheres(particles, count, kCheckpointRadius, {kCylinderRadius, 0.0, height},
+                            42);
         std::mt19937_64 rng(7);
         std::uniform_real_distribution<double> speed(-0.3, 0.3);
         for (Vec3& v : particles.velocity) {
@@ -52,7 +53,7 @@ struct FallingBed {
         }
         const Material m = softMaterial();
         DemSettings settings;
-        settings.dt = 0.2 * rayleighTime(m, kRadius);
+        settings.dt = 0.2 * rayleighTime(m, kCheckpointRadius);
         solver = std::make_unique<DemSolver>(particles, walls, std::vector<Material>{m}, settings);
     }
     FallingBed(const FallingBed&) = delete;

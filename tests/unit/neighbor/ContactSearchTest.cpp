@@ -13,7 +13,7 @@ namespace {
 
 /// Checks findContacts against all pairs and the wall geometry written out by hand for
 /// cylinderContainer(radius, plate_z): bottom z = 0, side r = radius, plate z = plate_z.
-void expectMatchesBruteForce(const Particles& p, double container_radius, double plate_z) {
+void expectSearchMatchesBruteForce(const Particles& p, double container_radius, double plate_z) {
     const Walls walls = cylinderContainer(container_radius, plate_z);
     PairContacts pairs;
     WallContacts wall_contacts;
@@ -68,7 +68,7 @@ TEST(ContactSearch, MatchesBruteForceInContainer) {
             x += Vec3{-0.006, -0.006, -0.0005};
         }
         p.add({2.0, 3.0, -4.0}, 0.001); // stray particle far away
-        expectMatchesBruteForce(p, 0.0055, 0.011);
+        expectSearchMatchesBruteForce(p, 0.0055, 0.011);
     }
 }
 
@@ -90,7 +90,7 @@ TEST(ContactSearch, RoundingAtCellFacesKeepsBarelyTouchingPair) {
     p.add({-0x1.e893ff82e186ap-11, 0.0, 0.01}, 0.002);
     p.add({0x1.9224ba7d7cddcp-9, 0.0, 0.01}, 0.002);
     ASSERT_EQ(test::bruteForcePairs(p, 0.0), (std::vector<test::Pair>{{1, 2}}));
-    expectMatchesBruteForce(p, 0.05, 0.1);
+    expectSearchMatchesBruteForce(p, 0.05, 0.1);
 }
 
 } // namespace

@@ -19,14 +19,14 @@ namespace {
 
 using test::Pair;
 
-constexpr double kContainerRadius = 0.008;
+constexpr double kListContainerRadius = 0.008;
 constexpr double kPlateHeight = 0.016;
 
 /// Gap between a sphere's surface and each wall of cylinderContainer(kContainerRadius, plate),
 /// written out from the geometry (bottom z = 0, side r = Rc, plate z = plate_z) rather than
 /// through Wall::contact.
 std::array<double, 3> wallGaps(const Vec3& x, double radius, double plate_z) {
-    return {x.z - radius, kContainerRadius - std::sqrt(x.x * x.x + x.y * x.y) - radius,
+    return {x.z - radius, kListContainerRadius - std::sqrt(x.x * x.x + x.y * x.y) - radius,
             plate_z - x.z - radius};
 }
 
@@ -42,9 +42,9 @@ Particles containerCloud(std::size_t count, std::uint64_t seed) {
     std::uniform_real_distribution<double> size(0.0005, 0.0015);
     Particles p;
     while (p.size() + 1 < count) {
-        const double x = kContainerRadius * unit(rng);
-        const double y = kContainerRadius * unit(rng);
-        if (x * x + y * y < kContainerRadius * kContainerRadius) {
+        const double x = kListContainerRadius * unit(rng);
+        const double y = kListContainerRadius * unit(rng);
+        if (x * x + y * y < kListContainerRadius * kListContainerRadius) {
             p.add({x, y, height(rng)}, size(rng));
         }
     }
@@ -98,7 +98,7 @@ void expectMatchesBruteForce(const NeighborList& list, const Particles& p, const
 TEST(NeighborList, BuildMatchesBruteForcePolydisperseWithStray) {
     for (const std::uint64_t seed : {11u, 12u, 13u}) {
         const Particles p = containerCloud(500, seed);
-        const Walls walls = cylinderContainer(kContainerRadius, kPlateHeight);
+        const Walls walls = cylinderContainer(kListContainerRadius, kPlateHeight);
         NeighborList list;
         list.build(p, walls, 0.0003);
         expectMatchesBruteForce(list, p, walls, 0.0003);
@@ -128,7 +128,7 @@ TEST(NeighborList, BuildMatchesBruteForceOnCellBoundaries) {
             }
         }
     }
-    const Walls walls = cylinderContainer(kContainerRadius, kPlateHeight);
+    const Walls walls = cylinderContainer(kListContainerRadius, kPlateHeight);
     NeighborList list;
     list.build(p, walls, skin);
     expectMatchesBruteForce(list, p, walls, skin);
@@ -150,7 +150,7 @@ TEST(NeighborList, NeedsRebuildExactlyWhenItsGuaranteeCouldBreak) {
     // skin.
     const test::SingleThreadScope serial;
     Particles p = containerCloud(300, 21);
-    Walls walls = cylinderContainer(kContainerRadius, kPlateHeight);
+    Walls walls = cylinderContainer(kListContainerRadius, kPlateHeight);
     const double skin = 0.0002;
     const double dt = 1.0;
     std::get<PlaneWall>(walls.walls[2].shape).velocity = {0.0, 0.0, -0.02 * skin / dt};
@@ -226,7 +226,7 @@ TEST(NeighborList, NeedsRebuildExactlyWhenItsGuaranteeCouldBreak) {
 
 TEST(NeighborList, NeedsRebuildWhenParticleCountChanges) {
     Particles p = containerCloud(50, 3);
-    const Walls walls = cylinderContainer(kContainerRadius, kPlateHeight);
+    const Walls walls = cylinderContainer(kListContainerRadius, kPlateHeight);
     NeighborList list;
     list.build(p, walls, 0.0002);
     EXPECT_FALSE(list.needsRebuild(p.size(), walls));
@@ -236,7 +236,7 @@ TEST(NeighborList, NeedsRebuildWhenParticleCountChanges) {
 
 TEST(NeighborList, RebuildCarriesHistoryOfPairsStillListed) {
     Particles p = containerCloud(400, 31);
-    const Walls walls = cylinderContainer(kContainerRadius, kPlateHeight);
+    const Walls walls = cylinderContainer(kListContainerRadius, kPlateHeight);
     const double skin = 0.0003;
     NeighborList list;
     list.build(p, walls, skin);

@@ -18,8 +18,8 @@
 namespace tdem {
 namespace {
 
-constexpr double kRadius = 1e-3;
-constexpr double kCylinderRadius = 6e-3;
+constexpr double kHealthRadius = 1e-3;
+constexpr double kHealthCylinderRadius = 6e-3;
 
 using test::expectContains;
 using test::messageOf;
@@ -33,32 +33,33 @@ double rayleigh(const Material& m, double radius) {
 
 /// 100 spheres settling in a cylinder under a plate, stored in reverse order so that a particle's
 /// id (what messages name) is not its index.
-struct Bed {
+struct HealthBed {
     Particles particles;
     Walls walls;
     std::unique_ptr<DemSolver> solver;
     double plate_z = 0.0;
 
-    Bed() {
-        plate_z = insertionHeight(100, kRadius, kCylinderRadius, 0.3);
-        insertRandomSpheres(particles, 100, kRadius, {kCylinderRadius, 0.0, plate_z}, 3);
+    HealthBed() {
+        plate_z = insertionHeight(100, kHealthRadius, kHealthCylinderRadius, 0.3);
+        insertRandomSpheres(particles, 100, kHealthRadius, {kHealthCylinderRadius, 0.0, plate_z},
+                            3);
         std::vector<std::uint32_t> reversed(100);
         std::iota(reversed.rbegin(), reversed.rend(), 0u);
         particles.permute(reversed);
-        walls = cylinderContainer(kCylinderRadius, plate_z);
+        walls = cylinderContainer(kHealthCylinderRadius, plate_z);
         Material m;
         m.youngs_modulus = 1e7;
         DemSettings settings;
-        settings.dt = 0.2 * rayleigh(m, kRadius);
+        settings.dt = 0.2 * rayleigh(m, kHealthRadius);
         solver = std::make_unique<DemSolver>(particles, walls, std::vector<Material>{m}, settings);
         solver->run(200);
     }
-    Bed(const Bed&) = delete;
-    Bed& operator=(const Bed&) = delete;
+    HealthBed(const HealthBed&) = delete;
+    HealthBed& operator=(const HealthBed&) = delete;
 };
 
 TEST(HealthCheck, HealthyBedPassesAndReports) {
-    Bed bed;
+    HealthBed bed;
     const HealthReport report = checkHealth(*bed.solver, bed.walls, {});
     double fastest = 0.0;
     for (const Vec3& v : bed.particles.velocity) {
@@ -70,7 +71,7 @@ TEST(HealthCheck, HealthyBedPassesAndReports) {
 }
 
 TEST(HealthCheck, NonFiniteValueNamesParticleFieldAndStep) {
-    Bed bed;
+    HealthBed bed;
     ASSERT_EQ(bed.particles.id[17], 82u);
     bed.particles.velocity[17].y = std::numeric_limits<double>::quiet_NaN();
     const std::string message = messageOf([&] { checkHealth(*bed.solver, bed.walls, {}); });
@@ -83,9 +84,9 @@ TEST(HealthCheck, NonFiniteValueNamesParticleFieldAndStep) {
 }
 
 TEST(HealthCheck, EscapedParticleNamesTheWall) {
-    Bed bed;
+    HealthBed bed;
     const Vec3 kept = bed.particles.position[3];
-    bed.particles.position[3] = {kCylinderRadius + 0.003, 0.0, 0.003};
+    bed.particles.position[3] = {kHealthCylinderRadius + 0.003, 0.0, 0.003};
     std::string message = messageOf([&] { checkHealth(*bed.solver, bed.walls, {}); });
     expectContains(message, "particle 96 is outside the container at step 200");
     expectContains(message, "0.003 m beyond wall 'side' (cylinder of radius 0.006 m)");
@@ -117,14 +118,14 @@ struct Impact {
     Impact(double dt_fraction, double relative_speed, double gap_steps = 0.1)
         : speed(relative_speed) {
         material.restitution = 1.0;
-        const double dt = dt_fraction * rayleigh(material, kRadius);
+        const double dt = dt_fraction * rayleigh(material, kHealthRadius);
         const double gap = gap_steps * speed * dt;
-        particles.add({kRadius + 0.5 * gap, 0.0, 0.0}, kRadius);
-        particles.add({-kRadius - 0.5 * gap, 0.0, 0.0}, kRadius);
+        particles.add({kHealthRadius + 0.5 * gap, 0.0, 0.0}, kHealthRadius);
+        particles.add({-kHealthRadius - 0.5 * gap, 0.0, 0.0}, kHealthRadius);
         particles.velocity[0] = {-0.5 * speed, 0.0, 0.0};
         particles.velocity[1] = {0.5 * speed, 0.0, 0.0};
         solver = std::make_unique<DemSolver>(particles, walls, std::vector<Material>{material},
-                                             DemSettings{{}, dt, 0.1 * kRadius});
+                                             DemSettings{{}, dt, 0.1 * kHealthRadius});
     }
 };
 
@@ -132,7 +133,7 @@ TEST(HealthCheck, TooLargeStepInterpenetratesAndIsNamed) {
     // dt = 2 t_R at 150 m/s: the spheres close 0.9 x 150 m/s x 2 t_R = 32% of the radius in
     // their first step of contact, past the 25% bound, while the true Hertz peak overlap is 13%.
     Impact impact(2.0, 150.0);
-    const double expected = 0.9 * impact.speed * impact.solver->dt() / kRadius;
+    const double expected = 0.9 * impact.speed * impact.solver->dt() / kHealthRadius;
     std::string message = "no error";
     for (int step = 0; step < 10 && message == "no error"; ++step) {
         impact.solver->step();
@@ -150,10 +151,10 @@ TEST(HealthCheck, SameImpactWithASafeStepPassesAtTheHertzOverlap) {
     // Hertz peak overlap, d = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5), m* = m/2, R* = R/2,
     // E* = E / (2 (1 - nu^2)) for two equal spheres.
     const Material& m = impact.material;
-    const double mass = m.density * 4.0 / 3.0 * std::numbers::pi * std::pow(kRadius, 3);
+    const double mass = m.density * 4.0 / 3.0 * std::numbers::pi * std::pow(kHealthRadius, 3);
     const double e_star = m.youngs_modulus / (2.0 * (1.0 - m.poisson_ratio * m.poisson_ratio));
     const double peak = std::pow(15.0 * 0.5 * mass * impact.speed * impact.speed /
-                                     (16.0 * e_star * std::sqrt(0.5 * kRadius)),
+                                     (16.0 * e_star * std::sqrt(0.5 * kHealthRadius)),
                                  0.4);
     HealthLimits limits;
     // Closed and undamped: the energy stays at its start.
@@ -166,7 +167,7 @@ TEST(HealthCheck, SameImpactWithASafeStepPassesAtTheHertzOverlap) {
     }
     // Velocity Verlet at dt = 0.2 t_R (~10 steps per contact) resolves the peak within 0.2%
     // (a Python replay of the same scheme at 30 m/s gave 3.56% against 3.565%).
-    EXPECT_NEAR(worst, peak / kRadius, 0.01 * peak / kRadius);
+    EXPECT_NEAR(worst, peak / kHealthRadius, 0.01 * peak / kHealthRadius);
     EXPECT_LT(worst, limits.max_relative_overlap);
 }
 

@@ -16,7 +16,7 @@
 namespace tdem {
 namespace {
 
-constexpr double kRadius = 1e-3;
+constexpr double kSortRadius = 1e-3;
 
 std::vector<Material> softGlass() {
     Material m;
@@ -28,12 +28,12 @@ std::vector<Material> softGlass() {
 /// order is random in space, with random velocities: grains collide within a few dozen steps.
 Particles shuffledLattice(double speed) {
     std::vector<Vec3> points;
-    const double spacing = 2.2 * kRadius;
+    const double spacing = 2.2 * kSortRadius;
     for (int z = 0; z < 8; ++z) {
         for (int y = 0; y < 6; ++y) {
             for (int x = 0; x < 6; ++x) {
                 points.push_back(
-                    {(x - 2.5) * spacing, (y - 2.5) * spacing, kRadius * 1.1 + z * spacing});
+                    {(x - 2.5) * spacing, (y - 2.5) * spacing, kSortRadius * 1.1 + z * spacing});
             }
         }
     }
@@ -42,25 +42,26 @@ Particles shuffledLattice(double speed) {
     std::uniform_real_distribution<double> u(-speed, speed);
     Particles p;
     for (const Vec3& x : points) {
-        const std::size_t i = p.add(x, kRadius);
+        const std::size_t i = p.add(x, kSortRadius);
         p.velocity[i] = {u(rng), u(rng), u(rng)};
     }
     return p;
 }
 
-DemSettings settings(std::size_t sort_interval) {
+DemSettings sortSettings(std::size_t sort_interval) {
     DemSettings s;
-    s.dt = 0.2 * rayleighTime(softGlass()[0], kRadius);
+    s.dt = 0.2 * rayleighTime(softGlass()[0], kSortRadius);
     s.parallel_threshold = 0; // sorting applies to beds that run parallel
     s.sort_interval = sort_interval;
     return s;
 }
 
-bool sameBits(double a, double b) {
+bool sameBitsAfterSort(double a, double b) {
     return std::memcmp(&a, &b, sizeof a) == 0;
 }
-bool sameBits(const Vec3& a, const Vec3& b) {
-    return sameBits(a.x, b.x) && sameBits(a.y, b.y) && sameBits(a.z, b.z);
+bool sameBitsAfterSort(const Vec3& a, const Vec3& b) {
+    return sameBitsAfterSort(a.x, b.x) && sameBitsAfterSort(a.y, b.y) &&
+           sameBitsAfterSort(a.z, b.z);
 }
 
 /// The solver's state keyed by particle id: what must survive a relabelling unchanged.
@@ -109,7 +110,7 @@ TEST(SpatialSort, IsAPureRelabellingHistoriesIncluded) {
     const test::SingleThreadScope serial;
     Particles p = shuffledLattice(0.3);
     Walls walls = cylinderContainer(0.01, std::nullopt);
-    DemSolver solver(p, walls, softGlass(), settings(0));
+    DemSolver solver(p, walls, softGlass(), sortSettings(0));
     solver.run(300); // unsorted, so the sort below has grains far out of order
     const StateById before = stateById(solver);
     // Pairs whose order the sort reverses, with a spring: the negation must be exercised.
@@ -139,19 +140,21 @@ TEST(SpatialSort, IsAPureRelabellingHistoriesIncluded) {
     for (const auto& [id, values] : before.particle) {
         const std::vector<double>& now = after.particle.at(id);
         for (std::size_t k = 0; k < values.size(); ++k) {
-            EXPECT_TRUE(sameBits(now[k], values[k])) << "id " << id << " value " << k;
+            EXPECT_TRUE(sameBitsAfterSort(now[k], values[k])) << "id " << id << " value " << k;
         }
     }
     ASSERT_EQ(after.pair.size(), before.pair.size());
     for (const auto& [key, h] : before.pair) {
         ASSERT_EQ(after.pair.count(key), 1u);
         const TangentialHistory& now = after.pair.at(key);
-        EXPECT_TRUE(sameBits(now.spring_force, h.spring_force) && sameBits(now.overlap, h.overlap));
+        EXPECT_TRUE(sameBitsAfterSort(now.spring_force, h.spring_force) &&
+                    sameBitsAfterSort(now.overlap, h.overlap));
     }
     ASSERT_EQ(after.wall.size(), before.wall.size());
     for (const auto& [key, h] : before.wall) {
         const TangentialHistory& now = after.wall.at(key);
-        EXPECT_TRUE(sameBits(now.spring_force, h.spring_force) && sameBits(now.overlap, h.overlap));
+        EXPECT_TRUE(sameBitsAfterSort(now.spring_force, h.spring_force) &&
+                    sameBitsAfterSort(now.overlap, h.overlap));
     }
     // The blocks follow the new rows and the wall lists stay ascending (the sums' order
     // depends on both).
@@ -167,7 +170,7 @@ StateById sortedRun(int threads, std::size_t& builds) {
     omp_set_num_threads(threads);
     Particles p = shuffledLattice(0.3);
     Walls walls = cylinderContainer(0.01, std::nullopt);
-    DemSolver solver(p, walls, softGlass(), settings(1));
+    DemSolver solver(p, walls, softGlass(), sortSettings(1));
     solver.run(200);
     omp_set_num_threads(saved);
     builds = solver.neighbors().builds();
@@ -184,7 +187,7 @@ TEST(SpatialSort, OneAndTwoThreadsAgreeBitwise) {
     for (const auto& [id, values] : one.particle) {
         const std::vector<double>& other = two.particle.at(id);
         for (std::size_t k = 0; k < values.size(); ++k) {
-            EXPECT_TRUE(sameBits(other[k], values[k])) << "id " << id << " value " << k;
+            EXPECT_TRUE(sameBitsAfterSort(other[k], values[k])) << "id " << id << " value " << k;
         }
     }
     EXPECT_EQ(one.pair.size(), two.pair.size());
@@ -198,12 +201,12 @@ TEST(SpatialSort, SettlingPhysicsMatchesTheUnsortedRun) {
     const test::SingleThreadScope serial;
     auto run = [](std::size_t sort_interval, std::size_t& builds) {
         std::vector<Vec3> points;
-        const double lateral = 1.99 * kRadius;
+        const double lateral = 1.99 * kSortRadius;
         for (int z = 0; z < 5; ++z) {
             for (int y = 0; y < 4; ++y) {
                 for (int x = 0; x < 4; ++x) {
                     points.push_back({(x - 1.5) * lateral, (y - 1.5) * lateral,
-                                      3.0 * kRadius + z * 2.0 * kRadius});
+                                      3.0 * kSortRadius + z * 2.0 * kSortRadius});
                 }
             }
         }
@@ -212,11 +215,11 @@ TEST(SpatialSort, SettlingPhysicsMatchesTheUnsortedRun) {
         std::uniform_real_distribution<double> u(-0.01, 0.01);
         Particles p;
         for (const Vec3& x : points) {
-            const std::size_t i = p.add(x, kRadius);
+            const std::size_t i = p.add(x, kSortRadius);
             p.velocity[i] = {0.05 + u(rng), 0.02 + u(rng), u(rng)};
         }
         Walls walls = cylinderContainer(0.02, std::nullopt);
-        DemSolver solver(p, walls, softGlass(), settings(sort_interval));
+        DemSolver solver(p, walls, softGlass(), sortSettings(sort_interval));
         solver.run(1500);
         builds = solver.neighbors().builds();
         std::map<std::uint32_t, Vec3> position;

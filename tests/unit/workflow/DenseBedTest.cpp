@@ -137,7 +137,7 @@ TEST(DenseBed, CacheReadsBackTheSameBedAndRemakesForAnotherSpec) {
     EXPECT_NE(remade.particles.position[0].x, made.particles.position[0].x);
 }
 
-std::uint64_t fnv1a(const Particles& p) {
+std::uint64_t bedHash(const Particles& p) {
     std::uint64_t hash = 0xcbf29ce484222325ull;
     auto mix = [&](double c) {
         const auto bits = std::bit_cast<std::uint64_t>(c);
@@ -193,7 +193,7 @@ TEST(Benchmark, ReportsWhatAnIndependentRunOfTheSameStepsGives) {
     }
     for (const BenchmarkResult& r : results) {
         EXPECT_DOUBLE_EQ(r.kinetic_energy, kinetic);
-        EXPECT_EQ(r.checksum, fnv1a(p));
+        EXPECT_EQ(r.checksum, bedHash(p));
         EXPECT_TRUE(r.repeats_agree);
         EXPECT_DOUBLE_EQ(r.dt, settings.dt);
         EXPECT_DOUBLE_EQ(r.contacts_per_particle, 2.0 * static_cast<double>(touchingPairs(p)) / n);

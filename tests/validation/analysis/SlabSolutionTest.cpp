@@ -14,7 +14,7 @@
 namespace tdem {
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 // The paper's two cases (Sec. 4.3): 500/300 K walls, 400 K start; 500/400 K walls, 300 K start.
 const Slab1D case_one{1.0, 500.0, 300.0, 400.0};

@@ -12,7 +12,7 @@
 namespace tdem {
 namespace {
 
-constexpr double kRadius = 0.002;
+constexpr double kDeterminismRadius = 0.002;
 constexpr double kContainerRadius = 0.012;
 
 /// Non-overlapping spheres at seeded random positions in the container, with random velocities so
@@ -20,8 +20,8 @@ constexpr double kContainerRadius = 0.012;
 Particles randomColumn(std::size_t count, std::uint64_t seed) {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
-    std::uniform_real_distribution<double> height(kRadius, 0.1); // solid fraction ~0.25
-    const double reach = kContainerRadius - kRadius;
+    std::uniform_real_distribution<double> height(kDeterminismRadius, 0.1); // solid fraction ~0.25
+    const double reach = kContainerRadius - kDeterminismRadius;
     Particles p;
     while (p.size() < count) {
         const Vec3 x{reach * unit(rng), reach * unit(rng), height(rng)};
@@ -30,10 +30,10 @@ Particles randomColumn(std::size_t count, std::uint64_t seed) {
         }
         bool free = true;
         for (const Vec3& other : p.position) {
-            free = free && norm2(x - other) >= 4.0 * kRadius * kRadius;
+            free = free && norm2(x - other) >= 4.0 * kDeterminismRadius * kDeterminismRadius;
         }
         if (free) {
-            p.add(x, kRadius);
+            p.add(x, kDeterminismRadius);
             p.velocity.back() = Vec3{unit(rng), unit(rng), unit(rng)} * 0.5;
         }
     }
@@ -156,14 +156,15 @@ TEST(Determinism, EntryByEntrySumsEqualTheRowSumsToRoundOff) {
     // entries are summed too.
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
-    const double spacing = 0.995 * 2.0 * kRadius;
+    const double spacing = 0.995 * 2.0 * kDeterminismRadius;
     Particles p;
     for (int k = 0; k < 8; ++k) {
         for (int a = -2; a <= 2; ++a) {
             for (int b = -2; b <= 2; ++b) {
-                const Vec3 x{a * spacing, b * spacing, 0.995 * kRadius + k * spacing};
-                if (std::hypot(x.x, x.y) + kRadius < kContainerRadius + 0.01 * kRadius) {
-                    p.add(x, kRadius);
+                const Vec3 x{a * spacing, b * spacing, 0.995 * kDeterminismRadius + k * spacing};
+                if (std::hypot(x.x, x.y) + kDeterminismRadius <
+                    kContainerRadius + 0.01 * kDeterminismRadius) {
+                    p.add(x, kDeterminismRadius);
                     p.velocity.back() = Vec3{unit(rng), unit(rng), unit(rng)} * 0.5;
                     p.angular_velocity.back() = Vec3{unit(rng), unit(rng), unit(rng)} * 200.0;
                 }
@@ -220,7 +221,7 @@ TEST(Determinism, TheSkinChangesTheWorkNotTheResult) {
     fixed.max_skin = fixed.skin;
     fixed.sort_interval = 0;
     FallOptions grown = fixed;
-    grown.max_skin = kRadius;
+    grown.max_skin = kDeterminismRadius;
     const State a = fall(fixed);
     const State b = fall(grown);
     EXPECT_LT(2 * b.builds, a.builds); // 74 against 316

@@ -7,12 +7,12 @@
 namespace tdem::test {
 namespace {
 
-constexpr double kRadius = 0.002;
+constexpr double kObliqueRadius = 0.002;
 
 double stepFor(const Material& m, double normal_speed) {
     const double e_star = m.youngs_modulus / (2.0 * (1.0 - m.poisson_ratio * m.poisson_ratio));
-    const double mass = m.density * sphereVolume(kRadius);
-    return hertzImpact(e_star, kRadius, mass, normal_speed).contact_time / 400.0;
+    const double mass = m.density * sphereVolume(kObliqueRadius);
+    return hertzImpact(e_star, kObliqueRadius, mass, normal_speed).contact_time / 400.0;
 }
 
 TEST(ObliqueImpact, GrossSlidingMatchesTheImpulseSolution) {
@@ -24,11 +24,12 @@ TEST(ObliqueImpact, GrossSlidingMatchesTheImpulseSolution) {
     const Material m = glass(1.0, mu);
     const double vn = 0.5;
     const double vt = 3.0;
-    const ImpactRecord r = runImpact(m, kRadius, true, {vt, 0, -vn}, {}, 1e-7, stepFor(m, vn));
+    const ImpactRecord r =
+        runImpact(m, kObliqueRadius, true, {vt, 0, -vn}, {}, 1e-7, stepFor(m, vn));
     // Measured 1e-8 relative; the first few steps, before the spring reaches the Coulomb limit,
     // carry a tangential impulse deficit of order (K_t dt)/(m) << 1e-5.
     EXPECT_NEAR(r.velocity_after.x / (vt - 2.0 * mu * vn), 1.0, 1e-5);
-    EXPECT_NEAR(r.angular_velocity_after.y / (5.0 * mu * vn / kRadius), 1.0, 1e-5);
+    EXPECT_NEAR(r.angular_velocity_after.y / (5.0 * mu * vn / kObliqueRadius), 1.0, 1e-5);
     EXPECT_NEAR(r.velocity_after.z / vn, 1.0, 1e-5);
     EXPECT_NEAR(r.velocity_after.y, 0.0, 1e-12);
 }
@@ -41,8 +42,8 @@ TEST(ObliqueImpact, SlidingWithSpinOnlyChangesTheSpinAxisComponent) {
     const double vn = 0.5;
     const double w0 = -500.0;
     const ImpactRecord r =
-        runImpact(m, kRadius, true, {3.0, 0, -vn}, {0, w0, 0}, 1e-7, stepFor(m, vn));
-    EXPECT_NEAR(r.angular_velocity_after.y, w0 + 5.0 * mu * vn / kRadius, 1e-5 * 375.0);
+        runImpact(m, kObliqueRadius, true, {3.0, 0, -vn}, {0, w0, 0}, 1e-7, stepFor(m, vn));
+    EXPECT_NEAR(r.angular_velocity_after.y, w0 + 5.0 * mu * vn / kObliqueRadius, 1e-5 * 375.0);
 }
 
 class StickingImpact : public ::testing::TestWithParam<double> {};
@@ -57,10 +58,11 @@ TEST_P(StickingImpact, SpringStoresAndReturnsEnergyWithoutCreatingAny) {
     const Material m = glass(1.0, 1000.0);
     const double vn = 0.5;
     const double vt = ratio * vn;
-    const double mass = m.density * sphereVolume(kRadius);
+    const double mass = m.density * sphereVolume(kObliqueRadius);
     const double e0 = 0.5 * mass * (vn * vn + vt * vt);
-    const ImpactRecord r = runImpact(m, kRadius, true, {vt, 0, -vn}, {}, 1e-7, stepFor(m, vn));
-    const double inertia = 0.4 * mass * kRadius * kRadius;
+    const ImpactRecord r =
+        runImpact(m, kObliqueRadius, true, {vt, 0, -vn}, {}, 1e-7, stepFor(m, vn));
+    const double inertia = 0.4 * mass * kObliqueRadius * kObliqueRadius;
     const double e_final =
         0.5 * mass * norm2(r.velocity_after) + 0.5 * inertia * norm2(r.angular_velocity_after);
     const double e_rigid = e0 - 2.0 / 7.0 * 0.5 * mass * vt * vt;

@@ -9,7 +9,7 @@
 namespace tdem::test {
 namespace {
 
-constexpr double kRadius = 0.002;
+constexpr double kRestitutionRadius = 0.002;
 
 /// The normal contact law written out again from docs/models.md, "Forces and torques" (not from
 /// the engine):
@@ -51,8 +51,8 @@ TEST_P(DampedImpact, RestitutionIsSpeedIndependentAndMatchesReference) {
     const bool on_plane = GetParam();
     const Material m = glass(0.865, 0.0); // the paper's Table 1
     const double e_star = m.youngs_modulus / (2.0 * (1.0 - m.poisson_ratio * m.poisson_ratio));
-    const double mass = m.density * sphereVolume(kRadius);
-    const double r_eff = on_plane ? kRadius : 0.5 * kRadius;
+    const double mass = m.density * sphereVolume(kRestitutionRadius);
+    const double r_eff = on_plane ? kRestitutionRadius : 0.5 * kRestitutionRadius;
     const double m_eff = on_plane ? mass : 0.5 * mass;
 
     // Hertz with d^(1/4) damping is self-similar in the impact speed: the reference restitution is
@@ -63,7 +63,8 @@ TEST_P(DampedImpact, RestitutionIsSpeedIndependentAndMatchesReference) {
     for (const double speed : {0.05, 0.5, 3.0}) {
         const double t_c = hertzImpact(e_star, r_eff, m_eff, speed).contact_time;
         const Vec3 velocity = on_plane ? Vec3{0, 0, -speed} : Vec3{-0.5 * speed, 0, 0};
-        const ImpactRecord r = runImpact(m, kRadius, on_plane, velocity, {}, 1e-7, t_c / 400.0);
+        const ImpactRecord r =
+            runImpact(m, kRestitutionRadius, on_plane, velocity, {}, 1e-7, t_c / 400.0);
         const double rebound = on_plane ? r.velocity_after.z : 2.0 * r.velocity_after.x;
         // The d^(1/4) dashpot is not smooth at first touch, so the step error is first order here:
         // measured 2e-5 to 8e-5 from 1600 down to 100 steps per contact; 400 are used.

@@ -18,10 +18,10 @@ namespace tdem {
 namespace {
 
 constexpr int chain_length = 9;
-constexpr double pair_overlap = 3e-6;
-constexpr double wall_overlap = 1e-6;
-constexpr double bottom_temperature = 500.0;
-constexpr double top_temperature = 400.0;
+constexpr double chain_pair_overlap = 3e-6;
+constexpr double chain_wall_overlap = 1e-6;
+constexpr double chain_bottom_temperature = 500.0;
+constexpr double chain_top_temperature = 400.0;
 constexpr double initial_temperature = 300.0;
 const double radii[2] = {0.002, 0.0012};
 const double conductivities[2] = {205.0, 16.0};
@@ -30,19 +30,19 @@ test::Bed chain() {
     test::Bed bed;
     bed.materials = {test::material(conductivities[0], 900.0),
                      test::material(conductivities[1], 500.0, 8000.0)};
-    double z = radii[0] - wall_overlap;
+    double z = radii[0] - chain_wall_overlap;
     for (int k = 0; k < chain_length; ++k) {
         const double r = radii[k % 2];
         if (k > 0) {
-            z += radii[(k - 1) % 2] + r - pair_overlap;
+            z += radii[(k - 1) % 2] + r - chain_pair_overlap;
         }
         bed.particles.add({0.0, 0.0, z}, r, static_cast<std::uint16_t>(k % 2), initial_temperature);
     }
-    const double top = z + radii[(chain_length - 1) % 2] - wall_overlap;
+    const double top = z + radii[(chain_length - 1) % 2] - chain_wall_overlap;
     bed.walls.walls.push_back({"bottom", test::plane(0.0, 1.0), 0, {}});
     bed.walls.walls.push_back({"top", test::plane(top, -1.0), 0, {}});
-    bed.conditions = {WallThermalCondition::fixed(bottom_temperature),
-                      WallThermalCondition::fixed(top_temperature)};
+    bed.conditions = {WallThermalCondition::fixed(chain_bottom_temperature),
+                      WallThermalCondition::fixed(chain_top_temperature)};
     bed.build();
     return bed;
 }
@@ -54,15 +54,15 @@ std::vector<double> seriesResistances() {
     const auto r = [](int k, double a) {
         return test::referenceHalfResistance("kiani-jalali", conductivities[k % 2], a);
     };
-    resistance.push_back(r(0, std::sqrt(2.0 * radii[0] * wall_overlap)));
+    resistance.push_back(r(0, std::sqrt(2.0 * radii[0] * chain_wall_overlap)));
     for (int k = 0; k + 1 < chain_length; ++k) {
         const double r1 = radii[k % 2];
         const double r2 = radii[(k + 1) % 2];
-        const double a = std::sqrt(2.0 * r1 * r2 / (r1 + r2) * pair_overlap);
+        const double a = std::sqrt(2.0 * r1 * r2 / (r1 + r2) * chain_pair_overlap);
         resistance.push_back(r(k, a) + r(k + 1, a));
     }
     const int last = chain_length - 1;
-    resistance.push_back(r(last, std::sqrt(2.0 * radii[last % 2] * wall_overlap)));
+    resistance.push_back(r(last, std::sqrt(2.0 * radii[last % 2] * chain_wall_overlap)));
     return resistance;
 }
 
@@ -75,12 +75,12 @@ TEST(ChainBetweenWalls, SteadyStateIsTheSeriesCircuit) {
     for (const double r : resistance) {
         total += r;
     }
-    const double q = (bottom_temperature - top_temperature) / total;
+    const double q = (chain_bottom_temperature - chain_top_temperature) / total;
 
     const SteadyState steady = solveSteadyState(bed.particles, bed.graph);
     EXPECT_EQ(steady.floating_particles, 0u);
     // Direct solve of a 9x9 SPD system: errors are ~1e-16 relative to the 500 K scale.
-    double expected = bottom_temperature;
+    double expected = chain_bottom_temperature;
     for (int k = 0; k < chain_length; ++k) {
         expected -= q * resistance[k];
         EXPECT_NEAR(bed.particles.temperature[k], expected, 1e-10) << k;
@@ -96,7 +96,7 @@ TEST(ChainBetweenWalls, TransientMatchesTheExactLumpedSolution) {
     Eigen::MatrixXd stiffness = Eigen::MatrixXd::Zero(chain_length, chain_length);
     Eigen::VectorXd source = Eigen::VectorXd::Zero(chain_length);
     stiffness(0, 0) += 1.0 / resistance[0];
-    source[0] += bottom_temperature / resistance[0];
+    source[0] += chain_bottom_temperature / resistance[0];
     for (int k = 0; k + 1 < chain_length; ++k) {
         const double g = 1.0 / resistance[k + 1];
         stiffness(k, k) += g;
@@ -105,7 +105,7 @@ TEST(ChainBetweenWalls, TransientMatchesTheExactLumpedSolution) {
         stiffness(k + 1, k) -= g;
     }
     stiffness(chain_length - 1, chain_length - 1) += 1.0 / resistance[chain_length];
-    source[chain_length - 1] += top_temperature / resistance[chain_length];
+    source[chain_length - 1] += chain_top_temperature / resistance[chain_length];
 
     Eigen::VectorXd capacity(chain_length);
     for (int k = 0; k < chain_length; ++k) {

@@ -17,26 +17,26 @@
 namespace tdem {
 namespace {
 
-constexpr double kRadius = 0.002;
-constexpr double kContainerRadius = 0.012;
+constexpr double kConductionRadius = 0.002;
+constexpr double kConductionContainerRadius = 0.012;
 
 /// Seeded non-overlapping spheres with random velocities in a cylinder, half of them of material
 /// 1 when `two_materials`, at random temperatures between 300 and 400 K.
 Particles movingColumn(std::size_t count, bool two_materials) {
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
-    std::uniform_real_distribution<double> height(kRadius, 0.05);
-    const double reach = kContainerRadius - kRadius;
+    std::uniform_real_distribution<double> height(kConductionRadius, 0.05);
+    const double reach = kConductionContainerRadius - kConductionRadius;
     Particles p;
     while (p.size() < count) {
         const Vec3 x{reach * unit(rng), reach * unit(rng), height(rng)};
         bool free = x.x * x.x + x.y * x.y < reach * reach;
         for (const Vec3& other : p.position) {
-            free = free && norm2(x - other) >= 4.0 * kRadius * kRadius;
+            free = free && norm2(x - other) >= 4.0 * kConductionRadius * kConductionRadius;
         }
         if (free) {
             const auto material = static_cast<std::uint16_t>(two_materials ? p.size() % 2 : 0);
-            p.add(x, kRadius, material, 350.0 + 50.0 * unit(rng));
+            p.add(x, kConductionRadius, material, 350.0 + 50.0 * unit(rng));
             p.velocity.back() = Vec3{unit(rng), unit(rng), unit(rng)} * 0.5;
         }
     }
@@ -88,7 +88,7 @@ HeatRun run(const Options& o, std::uint64_t steps) {
     const int previous = omp_get_max_threads();
     omp_set_num_threads(o.threads);
     Particles p = movingColumn(200, o.two_materials);
-    Walls walls = cylinderContainer(kContainerRadius, std::nullopt);
+    Walls walls = cylinderContainer(kConductionContainerRadius, std::nullopt);
     const std::vector<Material> m = materials(o.two_materials);
     DemSettings settings;
     settings.dt = 0.2 * rayleighTime(p, m);
@@ -260,9 +260,10 @@ TEST(ContactConduction, OneStepOfTwoTouchingSpheresAndAWallByHand) {
             const double overlap_wall = 2e-6;
             const double overlap_pair = 3e-6;
             Particles p;
-            p.add({0, 0, kRadius - overlap_wall}, kRadius, 0, 300.0);
-            p.add({0, 0, 3.0 * kRadius - overlap_wall - overlap_pair}, kRadius, 0, 350.0);
-            Walls walls = cylinderContainer(kContainerRadius, std::nullopt);
+            p.add({0, 0, kConductionRadius - overlap_wall}, kConductionRadius, 0, 300.0);
+            p.add({0, 0, 3.0 * kConductionRadius - overlap_wall - overlap_pair}, kConductionRadius,
+                  0, 350.0);
+            Walls walls = cylinderContainer(kConductionContainerRadius, std::nullopt);
             const std::vector<Material> m = materials(false);
             DemSettings settings{{0.0, 0.0, 0.0}, 1e-7, 0.0};
             DemSolver solver(p, walls, m, settings);
@@ -278,8 +279,8 @@ TEST(ContactConduction, OneStepOfTwoTouchingSpheresAndAWallByHand) {
             ASSERT_EQ(wall_contacts.size(), 1u);
             const double factor = radius == ContactRadiusModel::geometric ? 2.0 : 1.0;
             const double kappa = m[0].conductivity;
-            const double a_pair = std::sqrt(factor * 0.5 * kRadius * pairs.overlap[0]);
-            const double a_wall = std::sqrt(factor * kRadius * wall_contacts.overlap[0]);
+            const double a_pair = std::sqrt(factor * 0.5 * kConductionRadius * pairs.overlap[0]);
+            const double a_wall = std::sqrt(factor * kConductionRadius * wall_contacts.overlap[0]);
             const double k_pair = 1.0 / (2.0 * test::referenceHalfResistance(name, kappa, a_pair));
             const double k_wall = 1.0 / test::referenceHalfResistance(name, kappa, a_wall);
             const double c = p.heatCapacityOf(0);
@@ -298,8 +299,8 @@ TEST(ContactConduction, OneStepOfTwoTouchingSpheresAndAWallByHand) {
 
 TEST(ContactConduction, RefusesAnUnstableStepNamingTheBound) {
     Particles p;
-    p.add({0, 0, kRadius - 1e-5}, kRadius, 0, 300.0);
-    Walls walls = cylinderContainer(kContainerRadius, std::nullopt);
+    p.add({0, 0, kConductionRadius - 1e-5}, kConductionRadius, 0, 300.0);
+    Walls walls = cylinderContainer(kConductionContainerRadius, std::nullopt);
     std::vector<Material> m = materials(false);
     m[0].heat_capacity = 1e-12; // C / k_wall ~ 1e-13 s, far below the step of 1e-7 s
     DemSolver solver(p, walls, m, DemSettings{{0.0, 0.0, 0.0}, 1e-7, 0.0});
@@ -314,8 +315,8 @@ TEST(ContactConduction, RefusesAnUnstableStepNamingTheBound) {
 
 TEST(ContactConduction, RefusesConditionsForAnotherSetOfWalls) {
     Particles p;
-    p.add({0, 0, kRadius}, kRadius);
-    Walls walls = cylinderContainer(kContainerRadius, std::nullopt);
+    p.add({0, 0, kConductionRadius}, kConductionRadius);
+    Walls walls = cylinderContainer(kConductionContainerRadius, std::nullopt);
     const std::vector<Material> m = materials(false);
     DemSolver solver(p, walls, m, DemSettings{{0.0, 0.0, 0.0}, 1e-7, 0.0});
     EXPECT_THROW(solver.enableConduction(ContactConduction({}, m, {WallThermalCondition{}}, 1)),

@@ -14,26 +14,26 @@
 namespace tdem {
 namespace {
 
-constexpr double radius = 0.002; // Table 1
+constexpr double fig2_radius = 0.002; // Table 1
 constexpr double youngs = 5.0e10;
 constexpr double poisson = 0.2;
-constexpr double kappa = 205.0;
+constexpr double kappa_fig2 = 205.0;
 
 double pairConductance(double force, const std::string& law, ContactRadiusModel model) {
     const double e_star = youngs / (2.0 * (1.0 - poisson * poisson));
-    const double r_star = 0.5 * radius;
+    const double r_star = 0.5 * fig2_radius;
     const double overlap = std::pow(force / (4.0 / 3.0 * e_star * std::sqrt(r_star)), 2.0 / 3.0);
     test::Bed bed;
     bed.materials = {Material{}};
-    bed.particles.add({0.0, 0.0, 0.0}, radius);
-    bed.particles.add({2.0 * radius - overlap, 0.0, 0.0}, radius);
+    bed.particles.add({0.0, 0.0, 0.0}, fig2_radius);
+    bed.particles.add({2.0 * fig2_radius - overlap, 0.0, 0.0}, fig2_radius);
     bed.build({parseConductanceLaw(law), model});
     EXPECT_EQ(bed.graph.pairCount(), 1u);
     return bed.graph.pairConductance()[0];
 }
 
 double zeta(double force) {
-    return std::cbrt(3.0 * force * (1.0 - poisson * poisson) * radius / (4.0 * youngs));
+    return std::cbrt(3.0 * force * (1.0 - poisson * poisson) * fig2_radius / (4.0 * youngs));
 }
 
 TEST(Fig2Conductance, LawsMatchTheirClosedFormsOverTheLoadRange) {
@@ -45,15 +45,15 @@ TEST(Fig2Conductance, LawsMatchTheirClosedFormsOverTheLoadRange) {
         const double ab = pairConductance(force, "argento-bouvard", ContactRadiusModel::hertz);
         const double ott = pairConductance(force, "ott", ContactRadiusModel::hertz);
         const double kj = pairConductance(force, "kiani-jalali", ContactRadiusModel::geometric);
-        EXPECT_NEAR(bob, 2.0 * kappa * z, 1e-12 * bob) << force;
-        EXPECT_NEAR(ab, std::numbers::pi / (2.0 * 0.899) * kappa * z, 1e-12 * ab) << force;
-        EXPECT_NEAR(ott, std::numbers::pi / (2.0 * 0.952) * kappa * z, 1e-12 * ott) << force;
+        EXPECT_NEAR(bob, 2.0 * kappa_fig2 * z, 1e-12 * bob) << force;
+        EXPECT_NEAR(ab, std::numbers::pi / (2.0 * 0.899) * kappa_fig2 * z, 1e-12 * ab) << force;
+        EXPECT_NEAR(ott, std::numbers::pi / (2.0 * 0.952) * kappa_fig2 * z, 1e-12 * ott) << force;
         EXPECT_NEAR(kj / bob, std::sqrt(2.0) / (2.0 * 0.6846), 1e-12) << force;
         // The paper's rounded Eq. 40 coefficient, 2.066 (three decimals: +-5e-4).
-        EXPECT_NEAR(kj / (kappa * z), 2.066, 5e-4) << force;
+        EXPECT_NEAR(kj / (kappa_fig2 * z), 2.066, 5e-4) << force;
         // Fig. 2b's dimensionless axes: xi = kappa R / (2 k) against R / zeta; for BOB
         // xi zeta / R = 1/4 exactly.
-        EXPECT_NEAR(kappa * radius / (2.0 * bob) * z / radius, 0.25, 1e-12) << force;
+        EXPECT_NEAR(kappa_fig2 * fig2_radius / (2.0 * bob) * z / fig2_radius, 0.25, 1e-12) << force;
     }
 }
 

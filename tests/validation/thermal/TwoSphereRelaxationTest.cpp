@@ -14,7 +14,7 @@ namespace {
 // Unequal spheres of unequal materials, so that both half-resistances and both capacities differ.
 constexpr double radius_1 = 0.002;
 constexpr double radius_2 = 0.0015;
-constexpr double overlap = 2e-6;
+constexpr double pair_overlap_two_spheres = 2e-6;
 constexpr double t1_initial = 500.0;
 constexpr double t2_initial = 300.0;
 
@@ -22,7 +22,8 @@ test::Bed twoSpheres(const std::string& law, ContactRadiusModel radius_model) {
     test::Bed bed;
     bed.materials = {test::material(205.0, 900.0), test::material(40.0, 450.0, 7800.0)};
     bed.particles.add({0.0, 0.0, 0.0}, radius_1, 0, t1_initial);
-    bed.particles.add({radius_1 + radius_2 - overlap, 0.0, 0.0}, radius_2, 1, t2_initial);
+    bed.particles.add({radius_1 + radius_2 - pair_overlap_two_spheres, 0.0, 0.0}, radius_2, 1,
+                      t2_initial);
     bed.build({parseConductanceLaw(law), radius_model});
     return bed;
 }
@@ -32,7 +33,7 @@ test::Bed twoSpheres(const std::string& law, ContactRadiusModel radius_model) {
 double referenceConductance(const std::string& law, ContactRadiusModel radius_model) {
     const double effective_radius = radius_1 * radius_2 / (radius_1 + radius_2);
     const double f = radius_model == ContactRadiusModel::geometric ? 2.0 : 1.0;
-    const double a = std::sqrt(f * effective_radius * overlap);
+    const double a = std::sqrt(f * effective_radius * pair_overlap_two_spheres);
     return 1.0 / (test::referenceHalfResistance(law, 205.0, a) +
                   test::referenceHalfResistance(law, 40.0, a));
 }
