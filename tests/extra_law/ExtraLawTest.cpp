@@ -53,11 +53,11 @@ top_temperature = 400.0
 }
 
 // The chain's steady heat flow from the law's formula written out: three resistances in
-// series, a = sqrt(2 R* delta) (the default "geometric" contact radius), R* = R for a wall and
-// R / 2 for the pair, each body contributing c / (kappa a).
+// series, a = sqrt(R* delta) (the Hertz radius the law declares; the case names none), R* = R for
+// a wall and R / 2 for the pair, each body contributing c / (kappa a).
 double chainHeatFlow() {
     const auto r = [](double effective_radius, double overlap) {
-        return spreading_factor / (kappa * std::sqrt(2.0 * effective_radius * overlap));
+        return spreading_factor / (kappa * std::sqrt(effective_radius * overlap));
     };
     const double resistance =
         r(radius, bottom_overlap) + 2.0 * r(0.5 * radius, pair_overlap) + r(radius, plate_overlap);
@@ -81,6 +81,8 @@ TEST(ExtraLaw, ACaseNamingItIsCheckedAndRunsToItsConductance) {
     EXPECT_NE(description.find("test-spreading"), std::string::npos) << description;
     EXPECT_NE(description.find("spreading_factor [-]:"), std::string::npos) << description;
     EXPECT_NE(description.find("0.35"), std::string::npos) << description;
+    EXPECT_NE(description.find("hertz, a = sqrt(R* delta) (the law's default)"), std::string::npos)
+        << description;
 
     RunOptions options;
     options.output_dir = dir / "out";

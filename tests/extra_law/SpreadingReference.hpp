@@ -12,6 +12,7 @@ struct TwoSphereReference;
 
 template <>
 struct TwoSphereReference<SpreadingLaw> {
+    static constexpr double paper_radius_factor = 1.0; // Hertz, as Batchelor & O'Brien
     static double halfResistance(const SpreadingLaw& law, double kappa, double a) {
         return law.spreading_factor / (kappa * a);
     }

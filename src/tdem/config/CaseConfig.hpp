@@ -29,8 +29,8 @@ enum class ContainerType {
 };
 
 // [heat] model and its parameter keys are thermal's ConductanceLaw (the registry: each law's
-// header declares its name and parameters); contact_radius is thermal's ContactRadiusModel
-// (geometric | hertz).
+// header declares its name, parameters and contact radius); contact_radius is thermal's
+// ContactRadiusModel (geometric | hertz).
 
 /// [heat] solver: how temperatures are advanced.
 enum class HeatSolverKind {
@@ -126,7 +126,9 @@ struct HeatConfig {
     /// the DEM stages from the current contacts (every_n_steps), instead of a separate stage.
     bool coupled = false;
     int every_n_steps = 10; ///< coupled: one heat step per this many mechanical steps, >= 1
-    ContactRadiusModel contact_radius = ContactRadiusModel::geometric;
+    /// The case's heat.contact_radius; nothing: the law's own, the radius its paper uses
+    /// (contactRadiusModelFor).
+    std::optional<ContactRadiusModel> contact_radius;
     HeatSolverKind solver = HeatSolverKind::Explicit;
     ImplicitScheme scheme = ImplicitScheme::BackwardEuler; ///< implicit solver only
     /// `model` with its parameters, one case-file key each as the law's header declares them (a

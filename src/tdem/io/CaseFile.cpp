@@ -200,8 +200,9 @@ public:
             out = {values[0], values[1], values[2]};
         }
     }
-    template <class Enum, std::size_t N>
-    void read(std::string_view key, Enum& out,
+    /// `out`: an Enum, or a std::optional<Enum> that stays empty when the key is absent.
+    template <class Out, class Enum, std::size_t N>
+    void read(std::string_view key, Out& out,
               const std::array<std::pair<std::string_view, Enum>, N>& names) {
         std::array<std::string_view, N> valid;
         std::transform(names.begin(), names.end(), valid.begin(),

@@ -140,7 +140,9 @@ std::string toToml(const CaseConfig& c) {
         w.integer("every_n_steps", h.every_n_steps);
         const ConductanceLawInfo law = conductanceLawInfo(h.law);
         w.string("model", law.key);
-        w.string("contact_radius", toString(h.contact_radius));
+        // What the run uses, the law's own when the case named none: the file then reads the
+        // same under a later default.
+        w.string("contact_radius", toString(contactRadiusModelFor(h.law, h.contact_radius)));
         w.string("solver", toString(h.solver));
         w.string("scheme", toString(h.scheme));
         for (const ConductanceParameter& p : law.parameters) {

@@ -11,8 +11,9 @@ ContactConduction::ContactConduction(const ConductanceSettings& settings,
                                      std::span<const Material> materials,
                                      std::vector<WallThermalCondition> walls,
                                      std::uint64_t every_n_steps)
-    : m_radius_factor(contactRadiusFactor(settings.contact_radius)), m_materials(materials.size()),
-      m_walls(std::move(walls)), m_every(every_n_steps) {
+    : m_radius_factor(
+          contactRadiusFactor(contactRadiusModelFor(settings.law, settings.contact_radius))),
+      m_materials(materials.size()), m_walls(std::move(walls)), m_every(every_n_steps) {
     if (m_every < 1) {
         throw Error("conduction in the contact pass: every_n_steps must be >= 1");
     }

@@ -99,7 +99,8 @@ void ConductanceGraph::build(const Particles& particles, std::span<const Materia
     }
     m_wall_conditions.assign(wall_conditions.begin(), wall_conditions.end());
 
-    const double radius_factor = contactRadiusFactor(settings.contact_radius);
+    const double radius_factor =
+        contactRadiusFactor(contactRadiusModelFor(settings.law, settings.contact_radius));
     std::visit(
         [&](const auto& law) {
             values_changed = pairConductances(law, radius_factor, particles, materials, pairs,

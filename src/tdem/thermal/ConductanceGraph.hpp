@@ -7,6 +7,7 @@
 #include "tdem/thermal/ContactRadius.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -29,7 +30,8 @@ struct WallThermalCondition {
 /// The choices that turn contact geometry into conductances.
 struct ConductanceSettings {
     ConductanceLaw law; ///< default kiani-jalali
-    ContactRadiusModel contact_radius = ContactRadiusModel::geometric;
+    /// Nothing: the law's own (contactRadiusModelFor).
+    std::optional<ContactRadiusModel> contact_radius;
 };
 
 /// The heat conduction network of a configuration: one link per touching pair (k_ij =

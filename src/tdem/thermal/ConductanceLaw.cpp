@@ -28,7 +28,8 @@ void forEachDefaultLaw(F&& f) {
 
 template <ConductanceLawType Law>
 ConductanceLawInfo infoOf(const Law& law) {
-    ConductanceLawInfo info{Law::key, Law::description, Law::reference, {}};
+    ConductanceLawInfo info{
+        Law::key, Law::description, Law::reference, Law::default_contact_radius, {}};
     for (const LawParameter<Law>& p : Law::parameters) {
         info.parameters.push_back(
             {p.key, p.unit, p.meaning, p.requirement, law.*(p.member), p.valid});
@@ -56,6 +57,16 @@ ConductanceLaw parseConductanceLaw(std::string_view name, const ErrorContext& co
 // NOLINTNEXTLINE(bugprone-exception-escape)
 std::string_view conductanceLawName(const ConductanceLaw& law) noexcept {
     return std::visit([](const auto& l) -> std::string_view { return l.key; }, law);
+}
+
+// std::visit throws only on a valueless variant, which a variant of laws never becomes.
+// NOLINTNEXTLINE(bugprone-exception-escape)
+ContactRadiusModel contactRadiusModelFor(const ConductanceLaw& law,
+                                         std::optional<ContactRadiusModel> chosen) noexcept {
+    if (chosen) {
+        return *chosen;
+    }
+    return std::visit([](const auto& l) { return l.default_contact_radius; }, law);
 }
 
 ConductanceLawInfo conductanceLawInfo(const ConductanceLaw& law) {

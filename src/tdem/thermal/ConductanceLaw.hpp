@@ -70,9 +70,16 @@ struct ConductanceLawInfo {
     std::string_view key;
     std::string_view description;
     std::string_view reference;
+    ContactRadiusModel default_contact_radius;    ///< the radius its paper uses
     std::vector<ConductanceParameter> parameters; ///< in the header's order
 };
 ConductanceLawInfo conductanceLawInfo(const ConductanceLaw& law);
+
+/// The contact radius model a run of `law` uses: `chosen` (a case's heat.contact_radius) when
+/// there is one, else the radius the law's paper uses (its header's default_contact_radius), so
+/// that no law runs sqrt(2) off its paper unless a case asks for it.
+ContactRadiusModel contactRadiusModelFor( // NOLINT(bugprone-exception-escape): see the definition
+    const ConductanceLaw& law, std::optional<ContactRadiusModel> chosen) noexcept;
 
 /// The held law's parameter `key`, or nothing when the held law has no parameter of that name.
 std::optional<ConductanceParameter> conductanceLawParameter(const ConductanceLaw& law,

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "tdem/thermal/ContactRadius.hpp"
+
 #include <array>
 #include <concepts>
 #include <cstddef>
@@ -44,8 +46,10 @@ constexpr bool defaultsAreValid() {
 } // namespace detail
 
 /// What a conductance law must provide (docs/models.md, "Conductance laws"): its case-file
-/// name, a one-line description and the reference (for `tdem check` and docs/case-file.md), its
-/// parameters as a compile-time list of LawParameter, and the half-resistance [K/W] of one body
+/// name, a one-line description and the reference (for `tdem check` and docs/case-file.md), the
+/// contact radius its paper derives it with (what a case without heat.contact_radius uses: a law
+/// run with another radius is off by up to sqrt(2)), its parameters as a compile-time list of
+/// LawParameter, and the half-resistance [K/W] of one body
 /// of conductivity kappa [W/(m K)] at a contact of radius a [m]. A pair conducts
 /// 1 / (r_i + r_j) and an isothermal wall contact 1 / r_i. The call is noexcept and const: laws
 /// are stateless apart from their named parameters, so one object serves every contact of a
@@ -56,6 +60,7 @@ concept ConductanceLawType = std::copyable<Law> && std::default_initializable<La
     { Law::key } -> std::convertible_to<std::string_view>;
     { Law::description } -> std::convertible_to<std::string_view>;
     { Law::reference } -> std::convertible_to<std::string_view>;
+    { Law::default_contact_radius } -> std::convertible_to<ContactRadiusModel>;
     { law.halfResistance(kappa, a) }
     noexcept->std::same_as<double>;
 } && detail::is_parameter_list<std::remove_cv_t<decltype(Law::parameters)>, Law> &&

@@ -244,7 +244,8 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
     const double delta_t = heat.bottom_temperature - heat.top_temperature;
     Json summary = Json::object();
     summary["model"] = conductanceLawName(settings.conductance.law);
-    summary["contact_radius"] = contactRadiusModelName(heat.contact_radius);
+    summary["contact_radius"] =
+        contactRadiusModelName(contactRadiusModelFor(heat.law, heat.contact_radius));
     summary["solver"] = heat.solver == HeatSolverKind::Steady
                             ? std::string("steady")
                             : std::string(heatMethodName(settings.method));

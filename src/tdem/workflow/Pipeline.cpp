@@ -72,6 +72,22 @@ Json runSummary(const RunContext& context, const CheckpointHeader* resumed) {
     return study;
 }
 
+/// `tdem check`'s contact radius: which one, and whether the case chose it. A law run off its
+/// paper's radius conducts sqrt(2) off, and a user who never wrote the key should see who chose.
+std::string describeContactRadius(const HeatConfig& heat) {
+    const ContactRadiusModel used = contactRadiusModelFor(heat.law, heat.contact_radius);
+    const ContactRadiusModel own = contactRadiusModelFor(heat.law, std::nullopt);
+    std::string origin = "the law's default";
+    if (heat.contact_radius) {
+        origin = used == own ? "heat.contact_radius, also the law's default"
+                             : fmt::format("heat.contact_radius; the law's default is {}",
+                                           contactRadiusModelName(own));
+    }
+    return fmt::format(
+        "{}, a = {} ({})", contactRadiusModelName(used),
+        used == ContactRadiusModel::geometric ? "sqrt(2 R* delta)" : "sqrt(R* delta)", origin);
+}
+
 } // namespace
 
 void runCase(const CaseConfig& config, const RunOptions& options) {
@@ -165,7 +181,10 @@ std::string describeCase(const CaseConfig& config) {
              fmt::format("{}", stepsFor(1e-3 / config.compress->plate_speed, dt, config,
                                         "compress.plate_speed")));
     }
-    text += config.heat ? describeConductanceLaw(config.heat->law) : std::string();
+    if (config.heat) {
+        text += describeConductanceLaw(config.heat->law);
+        line("contact radius", describeContactRadius(*config.heat));
+    }
     return text;
 }
 

@@ -23,12 +23,15 @@ namespace tdem {
 /// Parameters:
 ///   spreading_factor [-]  the constant c, 0.3 (> 0).
 ///
+/// Contact radius: Hertz, a = sqrt(R* delta), as Batchelor & O'Brien's (the law's default).
+///
 /// Validity: that of Batchelor & O'Brien (a << R, solid conduction only).
 struct SpreadingLaw {
     static constexpr std::string_view key = "test-spreading";
     static constexpr std::string_view description =
         "test law: spreading resistance r = c / (kappa a)";
     static constexpr std::string_view reference = "none (tests/extra_law)";
+    static constexpr ContactRadiusModel default_contact_radius = ContactRadiusModel::hertz;
 
     double spreading_factor = 0.3; ///< [-]
 

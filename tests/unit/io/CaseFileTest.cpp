@@ -49,7 +49,7 @@ TEST(CaseFile, SectionsPresentWithoutKeysGiveTheirDefaults) {
     EXPECT_FALSE(c.heat->coupled);
     ASSERT_TRUE(std::holds_alternative<KianiJalali>(c.heat->law));
     EXPECT_EQ(std::get<KianiJalali>(c.heat->law).lambda, -0.6846);
-    EXPECT_EQ(c.heat->contact_radius, ContactRadiusModel::geometric);
+    EXPECT_FALSE(c.heat->contact_radius); // the law's own (LawRegistry tests which)
     EXPECT_EQ(c.heat->solver, HeatSolverKind::Explicit);
     EXPECT_EQ(c.heat->bottom_temperature, 500.0);
     EXPECT_EQ(c.heat->top_temperature, 400.0);

@@ -22,6 +22,7 @@ struct Complete {
     static constexpr std::string_view key = "x";
     static constexpr std::string_view description = "a test law";
     static constexpr std::string_view reference = "none";
+    static constexpr ContactRadiusModel default_contact_radius = ContactRadiusModel::hertz;
     double c = 1.0;
     static constexpr std::array parameters{LawParameter<Complete>{
         "c", "-", "constant", &Complete::c, [](double v) noexcept { return v > 0.0; }, "> 0"}};
@@ -32,6 +33,7 @@ static_assert(ConductanceLawType<Complete>);
 struct Keyless {
     static constexpr std::string_view description = "a test law";
     static constexpr std::string_view reference = "none";
+    static constexpr ContactRadiusModel default_contact_radius = ContactRadiusModel::hertz;
     static constexpr std::array<LawParameter<Keyless>, 0> parameters{};
     double halfResistance(double, double) const noexcept { return 0.0; }
 };
@@ -40,6 +42,7 @@ static_assert(!ConductanceLawType<Keyless>);
 struct Undescribed {
     static constexpr std::string_view key = "x";
     static constexpr std::string_view reference = "none";
+    static constexpr ContactRadiusModel default_contact_radius = ContactRadiusModel::hertz;
     static constexpr std::array<LawParameter<Undescribed>, 0> parameters{};
     double halfResistance(double, double) const noexcept { return 0.0; }
 };
@@ -48,16 +51,28 @@ static_assert(!ConductanceLawType<Undescribed>);
 struct Unreferenced {
     static constexpr std::string_view key = "x";
     static constexpr std::string_view description = "a test law";
+    static constexpr ContactRadiusModel default_contact_radius = ContactRadiusModel::hertz;
     static constexpr std::array<LawParameter<Unreferenced>, 0> parameters{};
     double halfResistance(double, double) const noexcept { return 0.0; }
 };
 static_assert(!ConductanceLawType<Unreferenced>);
+
+// Without the contact radius its paper uses, a law would run with another's.
+struct RadiusUnstated {
+    static constexpr std::string_view key = "x";
+    static constexpr std::string_view description = "a test law";
+    static constexpr std::string_view reference = "none";
+    static constexpr std::array<LawParameter<RadiusUnstated>, 0> parameters{};
+    double halfResistance(double, double) const noexcept { return 0.0; }
+};
+static_assert(!ConductanceLawType<RadiusUnstated>);
 
 // Parameters must be a list of LawParameter of the law itself, not some other list.
 struct UnlistedParameters {
     static constexpr std::string_view key = "x";
     static constexpr std::string_view description = "a test law";
     static constexpr std::string_view reference = "none";
+    static constexpr ContactRadiusModel default_contact_radius = ContactRadiusModel::hertz;
     static constexpr std::array<std::string_view, 1> parameters{"c"};
     double halfResistance(double, double) const noexcept { return 0.0; }
 };
@@ -68,6 +83,7 @@ struct InvalidDefault {
     static constexpr std::string_view key = "x";
     static constexpr std::string_view description = "a test law";
     static constexpr std::string_view reference = "none";
+    static constexpr ContactRadiusModel default_contact_radius = ContactRadiusModel::hertz;
     double c = -1.0;
     static constexpr std::array parameters{
         LawParameter<InvalidDefault>{"c", "-", "constant", &InvalidDefault::c,
@@ -81,6 +97,7 @@ struct Throwing {
     static constexpr std::string_view key = "x";
     static constexpr std::string_view description = "a test law";
     static constexpr std::string_view reference = "none";
+    static constexpr ContactRadiusModel default_contact_radius = ContactRadiusModel::hertz;
     static constexpr std::array<LawParameter<Throwing>, 0> parameters{};
     double halfResistance(double, double) const { return 0.0; }
 };

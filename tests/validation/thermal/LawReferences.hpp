@@ -16,7 +16,9 @@ namespace tdem::test {
 template <class Law>
 inline constexpr bool no_reference_written = false;
 
-/// halfResistance(law, kappa, a) [K/W] with the law's parameters; one specialisation per law.
+/// halfResistance(law, kappa, a) [K/W] with the law's parameters, and paper_radius_factor: the
+/// contact radius its paper derives it with, a = sqrt(f R* delta) (docs/models.md, "Contact
+/// radius"); one specialisation per law.
 template <class Law>
 struct TwoSphereReference {
     static_assert(no_reference_written<Law>,
@@ -25,6 +27,7 @@ struct TwoSphereReference {
 
 template <>
 struct TwoSphereReference<KianiJalali> {
+    static constexpr double paper_radius_factor = 2.0; // a = R_P dphi = sqrt(R_P delta), Eq. 38
     static double halfResistance(const KianiJalali& law, double kappa, double a) {
         return -law.lambda / (2.0 * kappa * a);
     }
@@ -32,6 +35,7 @@ struct TwoSphereReference<KianiJalali> {
 
 template <>
 struct TwoSphereReference<BatchelorOBrien> {
+    static constexpr double paper_radius_factor = 1.0; // the static Hertz circle (paper Eq. 34)
     static double halfResistance(const BatchelorOBrien&, double kappa, double a) {
         return 1.0 / (4.0 * kappa * a);
     }
@@ -39,6 +43,7 @@ struct TwoSphereReference<BatchelorOBrien> {
 
 template <>
 struct TwoSphereReference<ArgentoBouvard> {
+    static constexpr double paper_radius_factor = 1.0; // Hertz, as the paper uses it (Eq. 35)
     static double halfResistance(const ArgentoBouvard& law, double kappa, double a) {
         return law.beta / (std::numbers::pi * kappa * a);
     }
@@ -46,6 +51,7 @@ struct TwoSphereReference<ArgentoBouvard> {
 
 template <>
 struct TwoSphereReference<Ott> {
+    static constexpr double paper_radius_factor = 1.0; // Hertz, as the paper uses it (Eq. 35)
     static double halfResistance(const Ott& law, double kappa, double a) {
         return law.beta / (std::numbers::pi * kappa * a);
     }

@@ -54,8 +54,9 @@ inline std::string heatSectionFor(const ConductanceLaw& law) {
 }
 
 /// What docs/case-file.md's tables of laws (under headings "### Conductance laws...") lack for
-/// `law`: a row | `"key"` | ... per law, and per parameter a row | `"key"` | `parameter` | default
-/// | unit |. Empty when it is all there.
+/// `law`: a row | `"key"` | ... per law, its first naming the law's default (contact radius
+/// `"hertz"`), and per parameter a row | `"key"` | `parameter` | default | unit |. Empty when it is
+/// all there.
 inline std::vector<std::string> missingFromDocs(const std::string& docs,
                                                 const ConductanceLaw& law) {
     std::vector<std::string> missing;
@@ -69,8 +70,15 @@ inline std::vector<std::string> missingFromDocs(const std::string& docs,
     }
     const ConductanceLawInfo info = conductanceLawInfo(law);
     const std::string row = fmt::format("\n| `\"{}\"` | ", info.key);
-    if (table.find(row) == std::string::npos) {
+    if (const std::size_t at = table.find(row); at == std::string::npos) {
         missing.push_back(fmt::format("a row for model \"{}\"", info.key));
+    } else {
+        const std::string radius = fmt::format("contact radius `\"{}\"`",
+                                               contactRadiusModelName(info.default_contact_radius));
+        if (table.substr(at + 1, table.find('\n', at + 1) - at - 1).find(radius) ==
+            std::string::npos) {
+            missing.push_back(fmt::format("'{}' in the first row of \"{}\"", radius, info.key));
+        }
     }
     for (const ConductanceParameter& p : info.parameters) {
         const std::string parameter_row =

@@ -9,6 +9,8 @@
 #include "LawRegistryChecks.hpp"
 #include "ThermalBeds.hpp"
 #include "tdem/io/CaseFile.hpp"
+#include "tdem/workflow/HeatStage.hpp"
+#include "tdem/workflow/Pipeline.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -118,36 +120,77 @@ TYPED_TEST(LawRegistry, ItsParametersAreRefusedUnderALawWithoutThem) {
 // Unequal spheres of unequal materials (both half-resistances differ), and the larger one on a
 // wall: a = sqrt(f R* delta), k = 1 / (r(kappa_1, a) + r(kappa_2, a)) for the pair and
 // 1 / r(kappa_1, a) with R* = R_1 for the wall (docs/models.md, "The conductance network").
+struct RegistryPairOnAWall {
+    static constexpr double r1 = 0.002;
+    static constexpr double r2 = 0.0015;
+    static constexpr double overlap = 2e-6;
+    static constexpr double wall_overlap = 3e-6;
+    test::Bed bed;
+
+    explicit RegistryPairOnAWall(const ConductanceSettings& settings) {
+        bed.materials = {test::material(205.0, 900.0), test::material(40.0, 450.0, 7800.0)};
+        bed.particles.add({0.0, 0.0, r1 - wall_overlap}, r1, 0, 500.0);
+        bed.particles.add({r1 + r2 - overlap, 0.0, r1 - wall_overlap}, r2, 1, 300.0);
+        bed.walls.walls.push_back({"bottom", test::plane(0.0, 1.0), 0, {}});
+        bed.conditions = {WallThermalCondition::fixed(400.0)};
+        bed.build(settings);
+    }
+
+    /// The network's two links against the reference's formula at a = sqrt(f R* delta).
+    template <class Law>
+    void expectConductances(const Law& law, double f) const {
+        using Reference = test::TwoSphereReference<Law>;
+        ASSERT_EQ(bed.graph.pairCount(), 1u);
+        const double a = std::sqrt(f * r1 * r2 / (r1 + r2) * overlap);
+        const double pair = 1.0 / (Reference::halfResistance(law, 205.0, a) +
+                                   Reference::halfResistance(law, 40.0, a));
+        // The overlap is recomputed from positions of ~4e-3 m: an ulp there is ~2e-13 of
+        // sqrt(overlap).
+        EXPECT_NEAR(bed.graph.pairConductance()[0], pair, 1e-12 * pair) << "f = " << f;
+        const double a_wall = std::sqrt(f * r1 * wall_overlap);
+        const double wall = 1.0 / Reference::halfResistance(law, 205.0, a_wall);
+        ASSERT_EQ(bed.graph.wallLinkCount(), 1u);
+        EXPECT_NEAR(bed.graph.wallLinkConductance()[0], wall, 1e-12 * wall) << "f = " << f;
+    }
+};
+
 TYPED_TEST(LawRegistry, ConductsWhatItsReferenceSaysForTwoSpheresAndAWall) {
-    constexpr double r1 = 0.002;
-    constexpr double r2 = 0.0015;
-    constexpr double overlap = 2e-6;
-    constexpr double wall_overlap = 3e-6;
     for (const ConductanceLaw& law :
          {this->defaults(), test::withOtherParameters(this->defaults())}) {
-        const TypeParam& typed = std::get<TypeParam>(law);
         for (const auto model : {ContactRadiusModel::geometric, ContactRadiusModel::hertz}) {
-            test::Bed bed;
-            bed.materials = {test::material(205.0, 900.0), test::material(40.0, 450.0, 7800.0)};
-            bed.particles.add({0.0, 0.0, r1 - wall_overlap}, r1, 0, 500.0);
-            bed.particles.add({r1 + r2 - overlap, 0.0, r1 - wall_overlap}, r2, 1, 300.0);
-            bed.walls.walls.push_back({"bottom", test::plane(0.0, 1.0), 0, {}});
-            bed.conditions = {WallThermalCondition::fixed(400.0)};
-            bed.build({law, model});
-            ASSERT_EQ(bed.graph.pairCount(), 1u);
             const double f = model == ContactRadiusModel::geometric ? 2.0 : 1.0;
-            const double a = std::sqrt(f * r1 * r2 / (r1 + r2) * overlap);
-            using Reference = test::TwoSphereReference<TypeParam>;
-            const double pair = 1.0 / (Reference::halfResistance(typed, 205.0, a) +
-                                       Reference::halfResistance(typed, 40.0, a));
-            // The overlap is recomputed from positions of ~4e-3 m: an ulp there is ~2e-13 of
-            // sqrt(overlap).
-            EXPECT_NEAR(bed.graph.pairConductance()[0], pair, 1e-12 * pair);
-            const double a_wall = std::sqrt(f * r1 * wall_overlap);
-            const double wall = 1.0 / Reference::halfResistance(typed, 205.0, a_wall);
-            ASSERT_EQ(bed.graph.wallLinkCount(), 1u);
-            EXPECT_NEAR(bed.graph.wallLinkConductance()[0], wall, 1e-12 * wall);
+            RegistryPairOnAWall(ConductanceSettings{law, model})
+                .expectConductances(std::get<TypeParam>(law), f);
         }
+    }
+}
+
+// A case that names the law and no contact_radius runs with the radius the law's paper uses
+// (LawReferences.hpp records it apart from the header), through the settings the heat stage
+// makes; `tdem check` says so and the written case records it. A key, either one, wins.
+TYPED_TEST(LawRegistry, RunsWithItsPapersContactRadiusUnlessTheCaseNamesOne) {
+    const double paper_f = test::TwoSphereReference<TypeParam>::paper_radius_factor;
+    const auto name_of = [](double f) { return f == 2.0 ? "geometric" : "hertz"; };
+    const auto formula_of = [](double f) {
+        return f == 2.0 ? "sqrt(2 R* delta)" : "sqrt(R* delta)";
+    };
+    const std::string section = fmt::format("[heat]\nmodel = \"{}\"\n", TypeParam::key);
+
+    const CaseConfig plain = parseCaseString(section);
+    RegistryPairOnAWall(heatSettings(*plain.heat).conductance)
+        .expectConductances(TypeParam{}, paper_f);
+    test::expectContains(describeCase(plain),
+                         fmt::format("contact radius:{:20}{}, a = {} (the law's default)\n", "",
+                                     name_of(paper_f), formula_of(paper_f)));
+    test::expectContains(toToml(plain), fmt::format("contact_radius = \"{}\"", name_of(paper_f)));
+
+    for (const double f : {2.0, 1.0}) {
+        const CaseConfig named =
+            parseCaseString(section + fmt::format("contact_radius = \"{}\"\n", name_of(f)));
+        RegistryPairOnAWall(heatSettings(*named.heat).conductance)
+            .expectConductances(TypeParam{}, f);
+        test::expectContains(describeCase(named), fmt::format("{}, a = {} (heat.contact_radius",
+                                                              name_of(f), formula_of(f)));
     }
 }
 

@@ -15,8 +15,8 @@ namespace tdem {
 ///     r = beta / (pi kappa a),
 ///
 /// fitted to finite-element conduction through a sphere with flattened contacts; two equal
-/// spheres conduct k = pi / (2 beta) kappa a. The paper uses the Hertz radius a = sqrt(R* delta):
-/// use contact_radius = "hertz".
+/// spheres conduct k = pi / (2 beta) kappa a. The paper uses the Hertz radius a = sqrt(R* delta),
+/// the law's default contact radius.
 ///
 /// Reference: C. Argento, D. Bouvard, Modeling the effective thermal conductivity of random
 /// packing of spheres through densification, Int. J. Heat Mass Transfer 39 (1996) 1343-1350,
@@ -33,6 +33,7 @@ struct ArgentoBouvard {
         "Argento & Bouvard FEM fit, r = beta / (pi kappa a) (paper Eq. 35)";
     static constexpr std::string_view reference =
         "Int. J. Heat Mass Transfer 39 (1996) 1343-1350, doi:10.1016/0017-9310(95)00210-3";
+    static constexpr ContactRadiusModel default_contact_radius = ContactRadiusModel::hertz;
 
     double beta = 0.899; ///< [-]
 

@@ -16,7 +16,8 @@ namespace tdem {
 ///     r = 1 / (4 kappa a),
 ///
 /// so two equal spheres conduct k = 2 kappa a. The paper uses the static Hertz radius
-/// a = (3 F_n (1 - sigma^2) R_P / (4 E))^(1/3) = sqrt(R* delta): use contact_radius = "hertz".
+/// a = (3 F_n (1 - sigma^2) R_P / (4 E))^(1/3) = sqrt(R* delta), the law's default
+/// contact radius.
 ///
 /// Reference: G. K. Batchelor, R. W. O'Brien, Thermal or electrical conduction through a granular
 /// material, Proc. R. Soc. Lond. A 355 (1977) 313-333, doi:10.1098/rspa.1977.0100. The same
@@ -32,6 +33,7 @@ struct BatchelorOBrien {
         "Batchelor & O'Brien spreading through a small circle, r = 1 / (4 kappa a) (paper Eq. 34)";
     static constexpr std::string_view reference =
         "Proc. R. Soc. Lond. A 355 (1977) 313-333, doi:10.1098/rspa.1977.0100";
+    static constexpr ContactRadiusModel default_contact_radius = ContactRadiusModel::hertz;
 
     static constexpr std::array<LawParameter<BatchelorOBrien>, 0> parameters{};
 

@@ -16,8 +16,8 @@ namespace tdem {
 ///
 /// where lambda = sum_m (2m+1)/(2m) P_m(cos psi) P_m(cos phi) is the converged Legendre series of
 /// the paper's Eq. 13 (lambda < 0). The paper writes a = R_P dphi, the geometric cap radius
-/// sqrt(2 R* delta) (= sqrt(R_P delta) for equal spheres, Eq. 38), so use it with
-/// contact_radius = "geometric". Two equal spheres then conduct k = -kappa a / lambda
+/// sqrt(2 R* delta) (= sqrt(R_P delta) for equal spheres, Eq. 38): the law's default contact
+/// radius. Two equal spheres then conduct k = -kappa a / lambda
 /// = 2.066 kappa a_Hertz (Eq. 40).
 ///
 /// Reference: M. Kiani-Oshtorjani, P. Jalali, Thermal discrete element method for transient heat
@@ -36,6 +36,7 @@ struct KianiJalali {
         "Kiani-Oshtorjani & Jalali pipe model, r = -lambda / (2 kappa a) (paper Eqs. 17, 36, 37)";
     static constexpr std::string_view reference = "Int. J. Heat Mass Transfer 145 (2019) 118753, "
                                                   "doi:10.1016/j.ijheatmasstransfer.2019.118753";
+    static constexpr ContactRadiusModel default_contact_radius = ContactRadiusModel::geometric;
 
     double lambda = -0.6846; ///< [-]
 

@@ -12,7 +12,8 @@ namespace tdem {
 ///
 /// Equation (paper Eq. 35 with Ott's constant): r = beta / (pi kappa a), two equal spheres
 /// conduct k = pi / (2 beta) kappa a. Ott repeated the finite-element fit with a finer model and
-/// found beta = 0.952. The paper compares it with the Hertz radius: use contact_radius = "hertz".
+/// found beta = 0.952. The paper compares it with the Hertz radius a = sqrt(R* delta), the law's
+/// default contact radius.
 ///
 /// Reference: J. K. Ott, Modeling the microstructural and micromechanical influence on effective
 /// properties of granular electrode structures, PhD thesis, Karlsruhe Institute of Technology
@@ -29,6 +30,7 @@ struct Ott {
         "Ott's refit of Argento-Bouvard, r = beta / (pi kappa a) (paper Eq. 35)";
     static constexpr std::string_view reference =
         "J. K. Ott, PhD thesis, Karlsruhe Institute of Technology (2015)";
+    static constexpr ContactRadiusModel default_contact_radius = ContactRadiusModel::hertz;
 
     double beta = 0.952; ///< [-]
 
