@@ -4,6 +4,7 @@
 #include "tdem/workflow/Benchmark.hpp"
 #include "tdem/workflow/Pipeline.hpp"
 #include "tdem/workflow/Reproduce.hpp"
+#include "tdem/workflow/StopSignal.hpp"
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -92,6 +93,8 @@ int main(int argc, char** argv) {
             fmt::print("{}: valid\n", case_file);
             return 0;
         }
+        // Only runs poll for a stop signal; `check` and `bench` keep the default (end at once).
+        tdem::installStopSignalHandlers();
         if (*reproduce) {
             tdem::reproduceStudy(scale, options);
             return 0;
@@ -99,6 +102,9 @@ int main(int argc, char** argv) {
         const tdem::CaseConfig config = *run ? tdem::loadCaseFile(case_file) : tdem::defaultCase();
         tdem::runCase(config, options);
         return 0;
+    } catch (const tdem::StopRequested& e) {
+        fmt::print(stderr, "tdem: {}\n", e.what());
+        return 128 + e.signal(); // what a shell reports for a process ended by the signal
     } catch (const tdem::Error& e) {
         fmt::print(stderr, "tdem: error: {}\n", e.what());
         return 1;

@@ -1,6 +1,7 @@
-// Reliability: a run killed with SIGKILL (no chance to clean up) and continued with --resume ends
-// in exactly the state of an uninterrupted run, bit for bit (same thread count); one killed
-// before its first checkpoint starts again from the beginning.
+// Reliability: a run killed with SIGKILL (no chance to clean up), or stopped by SIGTERM (a batch
+// system's time limit: it checkpoints and exits), and continued with --resume ends in exactly the
+// state of an uninterrupted run, bit for bit (same thread count); one killed before its first
+// checkpoint starts again from the beginning.
 
 #include "ShortRuns.hpp"
 #include "tdem/core/Error.hpp"
@@ -11,7 +12,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <gtest/gtest.h>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -62,9 +65,9 @@ int runTdem(const fs::path& dir, bool resume) {
     return std::system(command.c_str());
 }
 
-/// Whether the run in `dir` has written a checkpoint in the middle of `stage` (a file with the
-/// final name, so complete: the names are given by an atomic rename).
-bool midStageCheckpoint(const fs::path& dir, const std::string& stage) {
+/// Whether the run in `dir` has written a checkpoint of `stage`, in its middle or at its end (a
+/// file with the final name, so complete: the names are given by an atomic rename).
+bool stageCheckpoint(const fs::path& dir, const std::string& stage, bool finished) {
     std::error_code error;
     for (const auto& entry : fs::directory_iterator(dir / "out" / "checkpoints", error)) {
         if (entry.path().extension() != ".tdemckpt") {
@@ -72,7 +75,7 @@ bool midStageCheckpoint(const fs::path& dir, const std::string& stage) {
         }
         try {
             const tdem::CheckpointHeader header = tdem::readCheckpointHeader(entry.path());
-            if (header.stage == stage && !header.progressValue("done")) {
+            if (header.stage == stage && header.progressValue("done").has_value() == finished) {
                 return true;
             }
         } catch (const tdem::Error&) {
@@ -82,9 +85,14 @@ bool midStageCheckpoint(const fs::path& dir, const std::string& stage) {
     return false;
 }
 
-/// Starts a run and SIGKILLs it as soon as it has a checkpoint in the middle of `stage`.
-/// Returns false if the run finished before.
-bool runAndKillWhen(const fs::path& dir, const std::string& stage) {
+bool midStageCheckpoint(const fs::path& dir, const std::string& stage) {
+    return stageCheckpoint(dir, stage, false);
+}
+
+/// Starts a run in `dir` and sends it `signal` as soon as `ready(dir)`; then waits for it.
+/// Returns its wait status, or nothing if the run ended before.
+std::optional<int> runAndSignalWhen(const fs::path& dir, int signal,
+                                    const std::function<bool(const fs::path&)>& ready) {
     const pid_t child = fork();
     if (child == 0) {
         if (chdir(dir.c_str()) != 0) {
@@ -99,21 +107,31 @@ bool runAndKillWhen(const fs::path& dir, const std::string& stage) {
     for (;;) {
         int status = 0;
         if (waitpid(child, &status, WNOHANG) == child) {
-            return false;
+            return std::nullopt;
         }
-        if (midStageCheckpoint(dir, stage)) {
-            kill(child, SIGKILL);
+        if (ready(dir)) {
+            kill(child, signal);
             waitpid(child, &status, 0);
-            return true;
+            return status;
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
 }
 
-/// Runs `case_text` whole, and again killed at a checkpoint in the middle of `stage` and resumed;
-/// each of `files` (under out/) must come out the same.
+/// SIGKILLs the run as soon as it has a checkpoint in the middle of `stage`. Returns false if the
+/// run finished before.
+bool runAndKillWhen(const fs::path& dir, const std::string& stage) {
+    return runAndSignalWhen(dir, SIGKILL,
+                            [&](const fs::path& d) { return midStageCheckpoint(d, stage); })
+        .has_value();
+}
+
+/// Runs `case_text` whole, and again stopped by `interrupt` (by default killed at a checkpoint in
+/// the middle of `stage`; false: the run ended first) and resumed; it must go on inside `stage`,
+/// and each of `files` (under out/) must come out the same.
 void expectResumedRunMatches(const std::string& case_text, const std::string& stage,
-                             const std::vector<std::string>& files) {
+                             const std::vector<std::string>& files,
+                             const std::function<bool(const fs::path&)>& interrupt = {}) {
     const fs::path root =
         fs::temp_directory_path() / ("tdem-resume-" + std::to_string(::getpid()) + "-" +
                                      std::to_string(std::hash<std::string>{}(case_text + stage)));
@@ -126,7 +144,7 @@ void expectResumedRunMatches(const std::string& case_text, const std::string& st
     }
     ASSERT_EQ(runTdem(whole, false), 0) << slurp(whole / "log.txt");
 
-    const bool was_killed = runAndKillWhen(killed, stage);
+    const bool was_killed = interrupt ? interrupt(killed) : runAndKillWhen(killed, stage);
     EXPECT_TRUE(was_killed) << "the run ended before a checkpoint in " << stage;
     ASSERT_EQ(runTdem(killed, true), 0) << slurp(killed / "log.txt");
     // It continued inside the stage (the checkpoint could be a later one of the same stage).
@@ -165,6 +183,37 @@ initial_temperature = 300.0
 )");
     expectResumedRunMatches(coupled, "compress",
                             {"heat/heat.csv", "heat/summary.json", "compress/p0.1/state.csv"});
+}
+
+// A batch system's time limit: SIGTERM mid-compression, with no periodic checkpoint due (the
+// default interval, 600 s). The run writes one at its next safe point, says where, and exits
+// 128 + 15 as a shell reports a process ended by SIGTERM; --resume continues from it.
+TEST(KillAndResume, SigtermMidCompressionCheckpointsThenResumesBitForBit) {
+    std::string sigterm_case = kCase;
+    const std::string periodic = "checkpoint_interval = 0.2\n";
+    sigterm_case.erase(sigterm_case.find(periodic), periodic.size());
+    expectResumedRunMatches(
+        sigterm_case, "compress",
+        {"compress/plate.csv", "compress/p0.03/state.csv", "compress/p0.1/state.csv",
+         "heat/p0.1/profile.csv"},
+        [](const fs::path& dir) {
+            // Settling's last checkpoint is written as compression begins.
+            const std::optional<int> status = runAndSignalWhen(
+                dir, SIGTERM, [](const fs::path& d) { return stageCheckpoint(d, "settle", true); });
+            if (!status) {
+                return false;
+            }
+            EXPECT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 128 + SIGTERM)
+                << "wait status " << *status << "\n"
+                << slurp(dir / "log.txt");
+            const std::string log = slurp(dir / "log.txt");
+            EXPECT_NE(log.find("tdem: SIGTERM: checkpoint written at compress step "),
+                      std::string::npos)
+                << log;
+            EXPECT_NE(log.find("; resume with --resume\n"), std::string::npos) << log;
+            EXPECT_TRUE(midStageCheckpoint(dir, "compress"));
+            return true;
+        });
 }
 
 // A requeued batch job killed before its first checkpoint (the default interval is 600 s) runs

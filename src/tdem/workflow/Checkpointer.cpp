@@ -1,8 +1,10 @@
 #include "tdem/workflow/Checkpointer.hpp"
 
 #include "tdem/core/Error.hpp"
+#include "tdem/workflow/StopSignal.hpp"
 
 #include <fmt/core.h>
+#include <omp.h>
 
 namespace tdem {
 
@@ -68,8 +70,17 @@ bool Checkpointer::due() const {
 void Checkpointer::safePoint(std::string_view stage,
                              const std::function<CheckpointValues()>& progress, bool now) {
     checkHealth(m_solver, m_solver.walls(), m_limits);
-    if (now || due()) {
+    // Safe points run between steps, outside the parallel regions; should one ever run on a
+    // team, only the master thread's acts on a signal, so the checkpoint is written once.
+    const int signal = omp_get_thread_num() == 0 ? pendingStopSignal() : 0;
+    if (now || signal != 0 || due()) {
         write(stage, progress());
+    }
+    if (signal != 0) {
+        throw StopRequested(signal,
+                            fmt::format("{}: checkpoint written at {} step {}; resume "
+                                        "with --resume",
+                                        stopSignalName(signal), stage, m_solver.stepCount()));
     }
 }
 

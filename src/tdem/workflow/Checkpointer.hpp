@@ -19,8 +19,9 @@ namespace tdem {
 /// Owns when and how a run's checkpoints are written (DIR/checkpoints/, the newest two kept) and
 /// how a run resumes from them. Stages call safePoint() between steps: the blow-up check, then a
 /// checkpoint once output.checkpoint_interval wall seconds or output.checkpoint_steps steps have
-/// passed; and finished() at their end. A run that blows up stops with the cause and keeps its
-/// last good checkpoint.
+/// passed, or at once when a stop signal is pending (StopSignal.hpp: it then throws
+/// StopRequested); and finished() at their end. A run that blows up stops with the cause and
+/// keeps its last good checkpoint.
 class Checkpointer {
 public:
     /// Adds what it keeps beside a stage's progress to every checkpoint (coupled heat's books).
@@ -38,7 +39,8 @@ public:
     void addContributor(Contributor contributor);
 
     /// The blow-up check; then, when one is due or `now`, a checkpoint of `stage` with
-    /// `progress()` (called only then: it may write the files the checkpoint refers to).
+    /// `progress()` (called only then: it may write the files the checkpoint refers to). With a
+    /// stop signal pending, the checkpoint and then StopRequested.
     void safePoint(std::string_view stage, const std::function<CheckpointValues()>& progress,
                    bool now = false);
     /// A checkpoint whether or not one is due.

@@ -16,6 +16,7 @@
 #include "tdem/solver/HeatSteady.hpp"
 #include "tdem/thermal/ConductanceGraph.hpp"
 #include "tdem/thermal/WallPath.hpp"
+#include "tdem/workflow/StopSignal.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -108,6 +109,8 @@ HeatRecords march(const TransientInputs& in, HeatSolver& solver, Particles& bed,
                                           t_bins.end());
         }
         progress.update(now, records.steps, now / heat.duration);
+        // A bed's heating keeps no checkpoint: a stop signal ends it here, unfinished.
+        stopIfRequested(fmt::format("heat (t = {:.6g} s of {:.6g} s)", now, heat.duration));
     }
     progress.finish(fmt::format("{} heat steps", records.steps));
     return records;

@@ -2,6 +2,7 @@
 
 #include "tdem/io/Csv.hpp"
 #include "tdem/workflow/HeatStage.hpp"
+#include "tdem/workflow/StopSignal.hpp"
 #include "tdem/workflow/stages/CompressStage.hpp"
 
 #include <algorithm>
@@ -105,6 +106,8 @@ Json HeatStage::run(RunContext& context, const CheckpointHeader* resumed) {
     Json heated = Json::array();
     for (std::size_t k = 0; k < beds.size(); ++k) {
         SavedBed& bed = beds[k];
+        // The checkpoint after the last heated bed is as far as a resume can come back to.
+        stopIfRequested(fmt::format("{} (bed {})", name(), bed.label));
         const fs::path dir = context.out / name() / bed.label;
         Json summary = k < began.beds_done ? readJsonFile(dir / "summary.json")
                                            : heatBed(context.config, std::move(bed.particles),
