@@ -8,6 +8,7 @@
 #include "tdem/core/Vec3.hpp"
 #include "tdem/solver/PairForceArrays.hpp"
 #include "tdem/solver/PairForceKernelAvx512.hpp"
+#include "tdem/solver/PairForceKernelEntry.hpp"
 
 #include <cmath>
 #include <cstddef>
@@ -46,50 +47,41 @@ void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
     const double sqrt_radius_factor = std::sqrt(heat.radius_factor);
     const double single_coefficient = kHeat ? coefficient[0] : 0.0;
     const ContactConstants single = table.constants(0, 0);
-    const Vec3 zero{};
 #pragma GCC ivdep
     for (std::size_t e = 0; e < count; ++e) {
         const std::uint32_t i = owner[e];
         const std::uint32_t j = neighbor[e];
-        const Vec3 d = x[i] - x[j];
-        const double distance2 = norm2(d);
-        const double ri = radius[i];
-        const double rj = radius[j];
-        const double reach = ri + rj;
-        const bool touching = distance2 < reach * reach;
-        const double distance = std::sqrt(distance2);
-        // One division for 1/distance, R* = ri rj / reach and m* = mi mj / (mi + mj).
-        // The masses from the radii (as Particles::massOf: no mass array to gather from).
-        const double mi = (kOneMaterial ? single_density : density[type[i]]) * sphereVolume(ri);
-        const double mj = (kOneMaterial ? single_density : density[type[j]]) * sphereVolume(rj);
-        const double mass_sum = mi + mj;
-        const double q = 1.0 / (distance * reach * mass_sum);
-        const Vec3 normal = d * (reach * mass_sum * q);
-        const double r_eff = ri * rj * (distance * mass_sum * q);
-        const ContactKinematics k{normal, reach - distance,
-                                  contactVelocity(v[i], v[j], spin[i], spin[j], ri, rj, normal),
-                                  r_eff, mi * mj * (distance * reach * q)};
-        TangentialHistory h = history[e];
-        const double contact_root = std::sqrt(r_eff * k.overlap); // NaN where apart
-        const ContactForce c = hertzMindlin(
-            kOneMaterial ? single : table.constants(type[i], type[j]), k, contact_root, dt, h);
-        history[e].spring_force = select(touching, h.spring_force, zero);
-        history[e].overlap = touching ? h.overlap : 0.0;
-        const Vec3 f = select(touching, c.force, zero);
-        const Vec3 axis = select(touching, cross(normal, c.tangential), zero);
-        force_x[e] = f.x;
-        force_y[e] = f.y;
-        force_z[e] = f.z;
-        axis_x[e] = axis.x;
-        axis_y[e] = axis.y;
-        axis_z[e] = axis.z;
+        // Component by component: GCC vectorises the loop over these loads, not over copies of
+        // whole Vec3s into the input struct.
+        const auto load = [](const Vec3& r) { return Vec3{r.x, r.y, r.z}; };
+        const PairEntryInput<double> p{load(x[i]),
+                                       load(v[i]),
+                                       load(spin[i]),
+                                       load(x[j]),
+                                       load(v[j]),
+                                       load(spin[j]),
+                                       radius[i],
+                                       radius[j],
+                                       kOneMaterial ? single_density : density[type[i]],
+                                       kOneMaterial ? single_density : density[type[j]]};
+        const double g = !kHeat || kOneMaterial ? single_coefficient
+                                                : coefficient[type[i] * materials + type[j]];
+        // Not const: GCC keeps a const aggregate built by a call in memory, and the loop then does
+        // not vectorise.
+        PairEntryOutput<double> out =
+            pairEntry<kHeat>(p, kOneMaterial ? single : table.constants(type[i], type[j]), g,
+                             sqrt_radius_factor, dt, history[e]);
+        // Field by field: GCC does not vectorise the loop over a copy of the whole struct.
+        history[e].spring_force = out.history.spring_force;
+        history[e].overlap = out.history.overlap;
+        force_x[e] = out.force.x;
+        force_y[e] = out.force.y;
+        force_z[e] = out.force.z;
+        axis_x[e] = out.axis.x;
+        axis_y[e] = out.axis.y;
+        axis_z[e] = out.axis.z;
         if constexpr (kHeat) {
-            // ConductanceGraph's contact radius a = sqrt(factor R* delta), from the square root
-            // the force already took (the same to an ulp or two; NaN where apart, not selected).
-            const double g =
-                kOneMaterial ? single_coefficient : coefficient[type[i] * materials + type[j]];
-            const double contact_radius = sqrt_radius_factor * contact_root;
-            chunk_conductance[e] = touching ? g * contact_radius : 0.0;
+            chunk_conductance[e] = out.conductance;
         }
     }
 }
