@@ -3,8 +3,8 @@
 // What a contact law needs of its number type T so that one source serves both the scalar loop
 // (T = double) and the vector loop (T = eight lanes, core/SimdDoubles.hpp): arithmetic
 // operators, comparisons giving a mask (bool for double), sqrt and abs found by argument-dependent
-// lookup (`using std::sqrt;` first), and the selects below in place of `?:`, which a lane type
-// cannot overload. A law written only with these compiles for both, and each operation stays the
+// lookup (`using std::sqrt;` first), and select(mask, yes, no) in place of `?:`, which a lane type
+// cannot overload (below for double, beside the lane type for lanes). A law written only with these compiles for both, and each operation stays the
 // same IEEE operation on the same operands in the same order in both instantiations, so the
 // lanes are bit for bit what the scalar code computes (docs/models.md fixes the formulas).
 
@@ -17,16 +17,6 @@ namespace tdem {
 /// `condition ? yes : no`: a select, not a branch, so that loops using it vectorise.
 constexpr double select(bool condition, double yes, double no) noexcept {
     return condition ? yes : no;
-}
-
-/// `condition ? yes : no` lane by lane, for a lane type whose mask supports `where(mask, value)`
-/// (std::experimental::simd, found by argument-dependent lookup, so this header need not include
-/// the library).
-template <class Mask, class T>
-[[gnu::always_inline]] inline T select(const Mask& condition, const T& yes, const T& no) noexcept {
-    T result = no;
-    where(condition, result) = yes;
-    return result;
 }
 
 /// A Vec3 of lanes: the components of several vectors, one lane each. The operators are Vec3's,

@@ -1,22 +1,25 @@
 #pragma once
 
-// The 8-lane double type the vector pair loop instantiates the contact laws for: GCC's
-// std::experimental::simd (Parallelism TS 2), which ships with the compiler. With AVX-512 its
-// ABI for eight doubles is one zmm register and its masks are mask registers, so the laws
-// compile to the instructions a hand-written version would use; the type converts explicitly
-// to and from __m512d for the loop's hand-written gathers and transposes. This is the one file
-// that names the library.
+// The 8-lane double type the vector pair loop instantiates the contact laws for: xsimd's batch
+// of eight doubles for AVX-512 (Debian's libxsimd-dev), one zmm register whose comparisons give
+// mask registers; each operator is one intrinsic, so the laws compile to the instructions a
+// hand-written version would use. It converts to and from __m512d for the loop's hand-written
+// gathers and transposes. This is the one file that names the library.
 
-#include <experimental/simd>
+#include <xsimd/xsimd.hpp>
 
 namespace tdem {
 
-namespace stdx = std::experimental;
+/// Eight doubles, one per lane.
+using Doubles8 = xsimd::batch<double, xsimd::avx512f>;
+using Mask8 = Doubles8::batch_bool_type;
 
-/// Eight doubles, one per lane: the native ABI where eight fit one register (AVX-512).
-using Doubles8 = stdx::simd<double, stdx::simd_abi::deduce_t<double, 8>>;
-using Mask8 = Doubles8::mask_type;
+static_assert(Doubles8::size == 8);
 
-static_assert(Doubles8::size() == 8);
+/// `condition ? yes : no` lane by lane (core/Simd.hpp's select for the lane type).
+[[gnu::always_inline]] inline Doubles8 select(const Mask8& condition, const Doubles8& yes,
+                                              const Doubles8& no) noexcept {
+    return xsimd::select(condition, yes, no);
+}
 
 } // namespace tdem

@@ -54,23 +54,18 @@ void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
         // Component by component: GCC vectorises the loop over these loads, not over copies of
         // whole Vec3s into the input struct.
         const auto load = [](const Vec3& r) { return Vec3{r.x, r.y, r.z}; };
-        const PairEntryInput<double> p{load(x[i]),
-                                       load(v[i]),
-                                       load(spin[i]),
-                                       load(x[j]),
-                                       load(v[j]),
-                                       load(spin[j]),
-                                       radius[i],
-                                       radius[j],
-                                       kOneMaterial ? single_density : density[type[i]],
-                                       kOneMaterial ? single_density : density[type[j]]};
+        const PairEntryGeometry<double> geometry =
+            pairGeometry<double>({load(x[i]), load(x[j]), radius[i], radius[j],
+                                  kOneMaterial ? single_density : density[type[i]],
+                                  kOneMaterial ? single_density : density[type[j]]});
         const double g = !kHeat || kOneMaterial ? single_coefficient
                                                 : coefficient[type[i] * materials + type[j]];
         // Not const: GCC keeps a const aggregate built by a call in memory, and the loop then does
         // not vectorise.
-        PairEntryOutput<double> out =
-            pairEntry<kHeat>(p, kOneMaterial ? single : table.constants(type[i], type[j]), g,
-                             sqrt_radius_factor, dt, history[e]);
+        PairEntryOutput<double> out = pairEntry<kHeat>(
+            geometry, {load(v[i]), load(v[j]), load(spin[i]), load(spin[j])}, radius[i], radius[j],
+            kOneMaterial ? single : table.constants(type[i], type[j]), g, sqrt_radius_factor, dt,
+            history[e]);
         // Field by field: GCC does not vectorise the loop over a copy of the whole struct.
         history[e].spring_force = out.history.spring_force;
         history[e].overlap = out.history.overlap;

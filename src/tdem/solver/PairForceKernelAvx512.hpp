@@ -2,8 +2,8 @@
 
 // The pair loop written out for AVX-512, eight entries per instruction: with one particle
 // material (the pair's constants broadcast) or several (gathered from the material tables per
-// entry). The formulas are not here: each group of eight entries runs pairEntry()
-// (PairForceKernelEntry.hpp, with hertzMindlin) instantiated for eight lanes
+// entry). The formulas are not here: each group of eight entries runs pairGeometry() and
+// pairEntry() (PairForceKernelEntry.hpp, with hertzMindlin) instantiated for eight lanes
 // (core/SimdDoubles.hpp), the source the plain loop of PairForceKernel.hpp runs for one entry.
 //
 // Why the gathers by hand: GCC vectorises the plain loop for one material, but it loads each
@@ -190,7 +190,7 @@ void pairForceLoopAvx512(const PairForceArrays& a, const PairConductionArrays& h
         broadcast(a.density[0], table.constants(0, 0), kHeat ? heat.coefficient[0] : 0.0);
     const __m512d zero = _mm512_setzero_pd();
     const auto store = [](double* target, const Doubles8& lanes) {
-        lanes.copy_to(target, stdx::element_aligned);
+        lanes.store_unaligned(target);
     };
 
     const std::uint32_t* __restrict owner = a.owner;
@@ -205,19 +205,15 @@ void pairForceLoopAvx512(const PairForceArrays& a, const PairConductionArrays& h
         const std::uint32_t* j = neighbor + e;
         // A gather's indices are signed: fine below 2^31 spheres per rank (600 GB of them).
         // (Masked, from zeros: the unmasked gather's start value is another of GCC 12's warnings.)
-        const PairEntryInput<Doubles8> p{
-            gatherVec3(a.position, i),
-            gatherVec3(a.velocity, i),
-            gatherVec3(a.spin, i),
-            gatherVec3(a.position, j),
-            gatherVec3(a.velocity, j),
-            gatherVec3(a.spin, j),
-            Doubles8(_mm512_mask_i32gather_pd(zero, 0xff, i_index, a.radius, 8)),
-            Doubles8(_mm512_mask_i32gather_pd(zero, 0xff, j_index, a.radius, 8)),
-            c.density_i,
-            c.density_j};
-        const PairEntryOutput<Doubles8> out =
-            pairEntry<kHeat>(p, c, c.coefficient, sqrt_radius_factor, dt, loadHistory(history + e));
+        const Doubles8 ri(_mm512_mask_i32gather_pd(zero, 0xff, i_index, a.radius, 8));
+        const Doubles8 rj(_mm512_mask_i32gather_pd(zero, 0xff, j_index, a.radius, 8));
+        const PairEntryGeometry<Doubles8> g =
+            pairGeometry<Doubles8>({gatherVec3(a.position, i), gatherVec3(a.position, j), ri, rj,
+                                    c.density_i, c.density_j});
+        const PairEntryMotion<Doubles8> m{gatherVec3(a.velocity, i), gatherVec3(a.velocity, j),
+                                          gatherVec3(a.spin, i), gatherVec3(a.spin, j)};
+        const PairEntryOutput<Doubles8> out = pairEntry<kHeat>(
+            g, m, ri, rj, c, c.coefficient, sqrt_radius_factor, dt, loadHistory(history + e));
         storeHistory(history + e, out.history);
         store(a.force.x + e, out.force.x);
         store(a.force.y + e, out.force.y);
