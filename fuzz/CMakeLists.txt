@@ -51,6 +51,7 @@ endfunction()
 tdem_add_fuzzer(case_file CaseFileFuzzer.cpp)
 tdem_add_fuzzer(csv CsvFuzzer.cpp)
 tdem_add_fuzzer(dump DumpFuzzer.cpp)
+tdem_add_fuzzer(data DataFuzzer.cpp)
 tdem_add_fuzzer(yade YadeFuzzer.cpp)
 tdem_add_fuzzer(checkpoint CheckpointFuzzer.cpp)
 

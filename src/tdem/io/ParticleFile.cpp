@@ -2,6 +2,7 @@
 
 #include "tdem/core/Error.hpp"
 #include "tdem/io/AtomicFile.hpp"
+#include "tdem/io/LammpsData.hpp"
 #include "tdem/io/Numbers.hpp"
 #include "tdem/neighbor/CellGrid.hpp"
 #include "tdem/solver/HealthCheck.hpp"
@@ -113,6 +114,13 @@ std::optional<Field> dumpField(std::string_view name) {
     return it == fields.end() ? std::nullopt : std::optional(it->second);
 }
 
+/// Said when a file read as CSV (the format of last resort) has no CSV header: what the other
+/// formats start with, so that a file of one of them with a broken start is recognised.
+constexpr const char* kNotAnotherFormat =
+    ". It is not one of the other formats tdem reads either: a LAMMPS/LIGGGHTS dump (first line "
+    "'ITEM: TIMESTEP'), a LAMMPS/LIGGGHTS data file (a title line, then a header line 'N atoms' "
+    "and an 'Atoms' section) or Yade text (first line '#format x_y_z_r')";
+
 Layout makeLayout(const std::vector<std::string_view>& names, ParticleFileFormat format,
                   const std::string& source, int line, ParticleFileContents& out) {
     const bool csv = format == ParticleFileFormat::Csv;
@@ -149,15 +157,17 @@ Layout makeLayout(const std::vector<std::string_view>& names, ParticleFileFormat
     }
     if (!unknown.empty() &&
         std::string_view("0123456789+-.").find(names[0].front()) != std::string_view::npos) {
-        fail("the first line holds numbers, not column names: a CSV bed starts with a header "
-             "line such as x,y,z,radius (a Yade text export starts with '#format x_y_z_r')");
+        fail(std::string("the first line holds numbers, not column names: a CSV bed starts "
+                         "with a header line such as x,y,z,radius") +
+             kNotAnotherFormat);
     }
     if (!unknown.empty()) {
         const bool semicolons = names.size() == 1 && names[0].find(';') != std::string_view::npos;
         fail(fmt::format("unknown column(s) {}; a CSV bed has x, y, z, radius and optionally id, "
-                         "vx, vy, vz, wx, wy, wz, temperature{}",
+                         "vx, vy, vz, wx, wy, wz, temperature{}{}",
                          fmt::join(unknown, ", "),
-                         semicolons ? " (fields are separated by commas, not semicolons)" : ""));
+                         semicolons ? " (fields are separated by commas, not semicolons)" : "",
+                         kNotAnotherFormat));
     }
     for (const auto& [f, name] : {std::pair{Field::X, "x"}, {Field::Y, "y"}, {Field::Z, "z"}}) {
         if (!layout.has(f)) {
@@ -257,48 +267,8 @@ public:
         m_lines.push_back(line.number);
     }
 
-    /// Checks the bed as a whole, once every row is in: its extent, and that no two spheres
-    /// overlap by more than the run's health check allows (HealthLimits::max_relative_overlap of
-    /// the smaller radius). Such a bed, e.g. a sphere listed twice under two ids, would be
-    /// stopped at the run's first check, after the run had started writing its output.
-    void finish() const {
-        const Particles& p = m_out.particles;
-        Vec3 lo = p.position.front();
-        Vec3 hi = lo;
-        double max_radius = 0.0;
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            lo = {std::min(lo.x, p.position[i].x), std::min(lo.y, p.position[i].y),
-                  std::min(lo.z, p.position[i].z)};
-            hi = {std::max(hi.x, p.position[i].x), std::max(hi.y, p.position[i].y),
-                  std::max(hi.z, p.position[i].z)};
-            max_radius = std::max(max_radius, p.radius[i]);
-        }
-        const Vec3 extent = hi - lo;
-        if (!isFinite(extent) || !std::isfinite(2.0 * max_radius)) {
-            throw Error(ErrorContext{m_source, 0, ""},
-                        fmt::format("the bed spans from ({}, {}, {}) to ({}, {}, {}) m with "
-                                    "radii up to {} m: more than a double can hold",
-                                    lo.x, lo.y, lo.z, hi.x, hi.y, hi.z, max_radius));
-        }
-        const double limit = HealthLimits{}.max_relative_overlap;
-        CellGrid grid;
-        grid.build(p.position, 2.0 * max_radius);
-        for (std::uint32_t i = 0; i < p.size(); ++i) {
-            grid.forEachCandidate(i, [&](std::uint32_t j) {
-                const double smaller = std::min(p.radius[i], p.radius[j]);
-                const double overlap =
-                    p.radius[i] + p.radius[j] - norm(p.position[i] - p.position[j]);
-                if (j > i && overlap > limit * smaller) {
-                    throw Error(ErrorContext{m_source, m_lines[j], ""},
-                                fmt::format("particles {} (line {}) and {} overlap by {:.3g}% of "
-                                            "the smaller radius; a bed may overlap by at most "
-                                            "{:.3g}% (the run's health check)",
-                                            p.id[i], m_lines[i], p.id[j], 100.0 * overlap / smaller,
-                                            100.0 * limit));
-                }
-            });
-        }
-    }
+    /// Checks the bed as a whole, once every row is in (checkParticleBed).
+    void finish() const { checkParticleBed(m_out.particles, m_lines, m_source); }
 
 private:
     const Layout& m_layout;
@@ -484,12 +454,57 @@ ParticleFileFormat formatOf(std::string_view first) {
 
 } // namespace
 
+void checkParticleBed(const Particles& p, const std::vector<int>& lines,
+                      const std::string& source) {
+    if (p.empty()) {
+        return;
+    }
+    Vec3 lo = p.position.front();
+    Vec3 hi = lo;
+    double max_radius = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        lo = {std::min(lo.x, p.position[i].x), std::min(lo.y, p.position[i].y),
+              std::min(lo.z, p.position[i].z)};
+        hi = {std::max(hi.x, p.position[i].x), std::max(hi.y, p.position[i].y),
+              std::max(hi.z, p.position[i].z)};
+        max_radius = std::max(max_radius, p.radius[i]);
+    }
+    const Vec3 extent = hi - lo;
+    if (!isFinite(extent) || !std::isfinite(2.0 * max_radius)) {
+        throw Error(ErrorContext{source, 0, ""},
+                    fmt::format("the bed spans from ({}, {}, {}) to ({}, {}, {}) m with "
+                                "radii up to {} m: more than a double can hold",
+                                lo.x, lo.y, lo.z, hi.x, hi.y, hi.z, max_radius));
+    }
+    const double limit = HealthLimits{}.max_relative_overlap;
+    CellGrid grid;
+    grid.build(p.position, 2.0 * max_radius);
+    for (std::uint32_t i = 0; i < p.size(); ++i) {
+        grid.forEachCandidate(i, [&](std::uint32_t j) {
+            const double smaller = std::min(p.radius[i], p.radius[j]);
+            const double overlap = p.radius[i] + p.radius[j] - norm(p.position[i] - p.position[j]);
+            if (j > i && overlap > limit * smaller) {
+                throw Error(ErrorContext{source, lines[j], ""},
+                            fmt::format("particles {} (line {}) and {} overlap by {:.3g}% of "
+                                        "the smaller radius; a bed may overlap by at most "
+                                        "{:.3g}% (the run's health check)",
+                                        p.id[i], lines[i], p.id[j], 100.0 * overlap / smaller,
+                                        100.0 * limit));
+            }
+        });
+    }
+}
+
 ParticleFileFormat detectParticleFileFormat(std::string_view text) {
     text = withoutByteOrderMark(text);
+    const std::string_view whole = text;
     while (!text.empty()) {
         const std::size_t end = text.find('\n');
         if (!isBlank(text.substr(0, end))) {
-            return formatOf(text.substr(0, end));
+            const ParticleFileFormat format = formatOf(text.substr(0, end));
+            return format == ParticleFileFormat::Csv && looksLikeLammpsData(whole)
+                       ? ParticleFileFormat::LammpsData
+                       : format;
         }
         text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
     }
@@ -497,7 +512,11 @@ ParticleFileFormat detectParticleFileFormat(std::string_view text) {
 }
 
 ParticleFileContents parseParticleText(std::string_view text, const std::string& source_name) {
-    const std::vector<Line> lines = splitLines(withoutByteOrderMark(text));
+    text = withoutByteOrderMark(text);
+    if (detectParticleFileFormat(text) == ParticleFileFormat::LammpsData) {
+        return parseLammpsData(text, source_name);
+    }
+    const std::vector<Line> lines = splitLines(text);
     const auto first = std::find_if(lines.begin(), lines.end(),
                                     [](const Line& line) { return !isBlank(line.text); });
     const ParticleFileFormat format =

@@ -18,9 +18,13 @@
 // Yade text (`yade.export.text`, `ymport.text`): a first line `#format x_y_z_r`, then one sphere
 // per line as blank-separated `x y z r`; other '#' lines are comments.
 //
+// LAMMPS/LIGGGHTS data file (`read_data`, atom styles sphere and granular): see LammpsData.hpp.
+//
 // The format is detected from the content: a file whose first non-blank line starts with "ITEM:"
-// is a dump, with the word "#format" a Yade text file, anything else CSV. Particles keep the
-// file's row order; each gets material 0.
+// is a dump, with the word "#format" a Yade text file; a file with a header line `<N> atoms` after
+// its title and before its first section a data file; anything else CSV (a CSV header that names
+// no CSV columns gets an error naming the other formats and what each starts with). Particles
+// keep the file's row order; each gets material 0.
 
 #include "tdem/core/Particles.hpp"
 #include "tdem/core/Vec3.hpp"
@@ -33,7 +37,7 @@
 
 namespace tdem {
 
-enum class ParticleFileFormat { Csv, LammpsDump, YadeText };
+enum class ParticleFileFormat { Csv, LammpsDump, YadeText, LammpsData };
 
 /// An axis-aligned box [m].
 struct Box {
@@ -52,21 +56,27 @@ struct ParticleFileContents {
     bool has_angular_velocity = false;        ///< wx wy wz (omegax ...) were given
     bool has_temperature = false;             ///< temperature was given
     std::optional<long long> timestep;        ///< dump: the snapshot's ITEM: TIMESTEP
-    std::optional<Box> box;                   ///< dump: ITEM: BOX BOUNDS
-    std::vector<std::string> ignored_columns; ///< dump columns tdem does not use
+    std::optional<Box> box;                   ///< dump: ITEM: BOX BOUNDS; data file: xlo xhi ...
+    std::vector<std::string> ignored_columns; ///< dump or data file columns tdem does not use
 };
 
-/// Reads a CSV file, LIGGGHTS/LAMMPS text dump or Yade text file. Throws tdem::Error naming the
-/// file, line, column and what is wrong: missing or unknown columns, a wrong number of fields, text
-/// that is not a number, NaN/inf, a radius <= 0, a temperature < 0 (0 K means not set), duplicate
-/// ids, a declared atom count that does not match the rows, a truncated file, no particles at
-/// all, two spheres overlapping by more than the run's health check allows (25% of the smaller
-/// radius, HealthLimits::max_relative_overlap; e.g. one sphere listed twice), or a bed whose
-/// extent overflows a double.
+/// Reads a CSV file, LIGGGHTS/LAMMPS text dump or data file, or Yade text file. Throws tdem::Error
+/// naming the file, line, column and what is wrong: missing or unknown columns, a wrong number of
+/// fields, text that is not a number, NaN/inf, a radius <= 0, a temperature < 0 (0 K means not
+/// set), duplicate ids, a declared atom count that does not match the rows, a truncated file, no
+/// particles at all, two spheres overlapping by more than the run's health check allows (25% of the
+/// smaller radius, HealthLimits::max_relative_overlap; e.g. one sphere listed twice), or a bed
+/// whose extent overflows a double.
 ParticleFileContents readParticleFile(const std::filesystem::path& file);
 
 /// As readParticleFile, from text; `source_name` names it in errors.
 ParticleFileContents parseParticleText(std::string_view text, const std::string& source_name);
+
+/// The checks every reader makes on a bed once all its rows are in: its extent fits a double, and
+/// no two spheres overlap by more than the run's health check allows. `lines[i]` is the line of
+/// particle i in `source_name`, for the error.
+void checkParticleBed(const Particles& particles, const std::vector<int>& lines,
+                      const std::string& source_name);
 
 /// The format parseParticleText reads `text` as (see the detection rule above).
 ParticleFileFormat detectParticleFileFormat(std::string_view text);
