@@ -43,21 +43,6 @@ std::vector<DataLine> dataLines(std::string_view text, std::size_t max_lines) {
     return lines;
 }
 
-std::vector<std::string_view> dataWords(std::string_view text) {
-    std::vector<std::string_view> words;
-    std::size_t k = 0;
-    while (k < text.size()) {
-        const std::size_t start = text.find_first_not_of(" \t\r", k);
-        if (start == kDataNpos) {
-            break;
-        }
-        const std::size_t end = std::min(text.find_first_of(" \t\r", start), text.size());
-        words.push_back(text.substr(start, end - start));
-        k = end;
-    }
-    return words;
-}
-
 /// A section starts with its name (Atoms, Velocities, Masses, Pair Coeffs, ...); rows and header
 /// lines start with a number.
 bool isSectionName(std::string_view text) {
@@ -106,7 +91,7 @@ DataHeader readDataHeader(const std::vector<DataLine>& lines, const std::string&
     int axes = 0;
     std::size_t k = 1;
     for (; k < lines.size() && !isSectionName(lines[k].text); ++k) {
-        const std::vector<std::string_view> w = dataWords(lines[k].text);
+        const std::vector<std::string_view> w = splitBlanks(lines[k].text);
         if (w.size() == 2 && w[1] == "atoms") {
             atoms = parseInteger(w[0]);
             if (!atoms || *atoms < 0 || *atoms > kDataMaxId) {
@@ -231,7 +216,7 @@ const std::vector<std::string_view> kDataVelocityColumns{"atom-ID", "vx", "vy", 
 
 void checkStyle(const DataSection& atoms, const std::string& source) {
     const std::string_view style = atoms.name->comment;
-    const std::vector<std::string_view> words = dataWords(style);
+    const std::vector<std::string_view> words = splitBlanks(style);
     if (!words.empty() && words[0] != "sphere" && words[0] != "granular") {
         throw Error(ErrorContext{source, atoms.name->number, ""},
                     fmt::format("atom style '{}' is not supported: tdem reads data files of atom "
@@ -247,7 +232,7 @@ std::vector<int> readAtoms(const DataSection& atoms, const std::string& source,
     std::vector<int> lines;
     bool image_flags = false;
     for (const DataLine* line : atoms.rows) {
-        const std::vector<std::string_view> w = dataWords(line->text);
+        const std::vector<std::string_view> w = splitBlanks(line->text);
         if (w.size() != 7 && w.size() != 10) {
             throw Error(ErrorContext{source, line->number, ""},
                         fmt::format("expected 7 fields (atom-ID atom-type diameter density x y z) "
@@ -295,7 +280,7 @@ void readVelocities(const DataSection& velocities, const std::string& source,
     }
     std::unordered_map<std::uint32_t, int> seen;
     for (const DataLine* line : velocities.rows) {
-        const std::vector<std::string_view> w = dataWords(line->text);
+        const std::vector<std::string_view> w = splitBlanks(line->text);
         if (w.size() != 7) {
             throw Error(ErrorContext{source, line->number, ""},
                         fmt::format("expected 7 fields (atom-ID vx vy vz wx wy wz) in the "
@@ -323,7 +308,7 @@ void readVelocities(const DataSection& velocities, const std::string& source,
 bool looksLikeLammpsData(std::string_view text) {
     const std::vector<DataLine> lines = dataLines(text, 200);
     for (std::size_t k = 1; k < lines.size() && !isSectionName(lines[k].text); ++k) {
-        const std::vector<std::string_view> w = dataWords(lines[k].text);
+        const std::vector<std::string_view> w = splitBlanks(lines[k].text);
         if (w.size() == 2 && w[1] == "atoms" && parseInteger(w[0])) {
             return true;
         }

@@ -1,5 +1,6 @@
 #include "tdem/io/Numbers.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fmt/core.h>
@@ -39,6 +40,21 @@ std::string_view trimBlanks(std::string_view text) noexcept {
         text.remove_suffix(1);
     }
     return text;
+}
+
+std::vector<std::string_view> splitBlanks(std::string_view text) {
+    std::vector<std::string_view> words;
+    std::size_t k = 0;
+    while (k < text.size()) {
+        const std::size_t start = text.find_first_not_of(" \t\r", k);
+        if (start == std::string_view::npos) {
+            break;
+        }
+        const std::size_t end = std::min(text.find_first_of(" \t\r", start), text.size());
+        words.push_back(text.substr(start, end - start));
+        k = end;
+    }
+    return words;
 }
 
 namespace {

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace tdem {
 
@@ -26,5 +27,8 @@ std::optional<long long> parseInteger(std::string_view text) noexcept;
 
 /// `text` without leading and trailing blanks (spaces, tabs, CR).
 std::string_view trimBlanks(std::string_view text) noexcept;
+
+/// The words of `text` between runs of blanks (spaces, tabs, CR), as views into it.
+std::vector<std::string_view> splitBlanks(std::string_view text);
 
 } // namespace tdem

@@ -53,17 +53,7 @@ std::vector<std::string_view> splitFields(std::string_view text, bool csv) {
         }
         return fields;
     }
-    std::size_t k = 0;
-    while (k < text.size()) {
-        const std::size_t start = text.find_first_not_of(" \t\r", k);
-        if (start == std::string_view::npos) {
-            break;
-        }
-        const std::size_t end = std::min(text.find_first_of(" \t\r", start), text.size());
-        fields.push_back(text.substr(start, end - start));
-        k = end;
-    }
-    return fields;
+    return splitBlanks(text);
 }
 
 bool isBlank(std::string_view text) {
