@@ -1,6 +1,6 @@
 // container.plate_z = "bed_top" with bed_top_pressure, and compress.approach_speed: read,
 // written back, refused when wrong.
-#include "../ErrorMessage.hpp"
+#include "CaseFileError.hpp"
 #include "tdem/config/CaseConfig.hpp"
 #include "tdem/io/CaseFile.hpp"
 
@@ -9,10 +9,6 @@
 
 namespace tdem {
 namespace {
-
-std::string plateKeysError(const std::string& text) {
-    return test::messageOf([&] { parseCaseString(text, "case.toml"); });
-}
 
 TEST(PlateKeysCase, BedTopSeatsThePlateByAShortCompression) {
     const CaseConfig c =
@@ -35,19 +31,19 @@ TEST(PlateKeysCase, BedTopSeatsThePlateByAShortCompression) {
 }
 
 TEST(PlateKeysCase, BedTopIsRefusedWhereItCannotWork) {
-    test::expectContains(plateKeysError("[container]\nplate_z = \"top\"\n"),
+    test::expectContains(test::caseFileError("[container]\nplate_z = \"top\"\n"),
                          "'container.plate_z': unknown value \"top\"; expected one of \"bed_top\"");
-    test::expectContains(plateKeysError("[container]\nplate_z = \"bed_top\"\n[compress]\n"),
+    test::expectContains(test::caseFileError("[container]\nplate_z = \"bed_top\"\n[compress]\n"),
                          "the [compress] section already starts the plate on the bed");
-    test::expectContains(plateKeysError("[container]\nbed_top_pressure = 100.0\n"),
+    test::expectContains(test::caseFileError("[container]\nbed_top_pressure = 100.0\n"),
                          "'container.bed_top_pressure': 'bed_top_pressure' is the load that "
                          "seats the plate of plate_z = \"bed_top\"");
     test::expectContains(
-        plateKeysError("[container]\nplate_z = \"bed_top\"\nbed_top_pressure = 0.0\n"),
+        test::caseFileError("[container]\nplate_z = \"bed_top\"\nbed_top_pressure = 0.0\n"),
         "'container.bed_top_pressure': expected a pressure > 0 [Pa], got 0");
     test::expectContains(
-        plateKeysError("[container]\ntype = \"none\"\nplate_z = \"bed_top\"\n[particles]\n"
-                       "file = \"b.csv\"\n"),
+        test::caseFileError("[container]\ntype = \"none\"\nplate_z = \"bed_top\"\n[particles]\n"
+                            "file = \"b.csv\"\n"),
         "plate_z = \"bed_top\" lowers the cylinder's plate");
 }
 
@@ -59,7 +55,7 @@ TEST(PlateKeysCase, ApproachSpeedDefaultsToTenPlateSpeeds) {
     const CaseConfig set = parseCaseString("[compress]\napproach_speed = 0.1\n");
     EXPECT_EQ(approachSpeed(*set.compress), 0.1);
     EXPECT_EQ(parseCaseString(toToml(set)).compress->approach_speed, 0.1);
-    test::expectContains(plateKeysError("[compress]\napproach_speed = 0.001\n"),
+    test::expectContains(test::caseFileError("[compress]\napproach_speed = 0.001\n"),
                          "'compress.approach_speed': expected a speed >= plate_speed = 0.004 "
                          "[m/s] (equal: no faster approach), got 0.001");
 }

@@ -1,6 +1,6 @@
 // [walls.bottom], [walls.side], [walls.plate]: each container wall's own friction and elastic
 // constants over [wall_material] (or [material]), read, written back and refused when wrong.
-#include "../ErrorMessage.hpp"
+#include "CaseFileError.hpp"
 #include "tdem/config/CaseConfig.hpp"
 #include "tdem/io/CaseFile.hpp"
 #include "tdem/workflow/Pipeline.hpp"
@@ -73,9 +73,7 @@ TEST(WallsCase, CheckPrintsTheFrictionOfEachWallsContacts) {
 }
 
 TEST(WallsCase, BadWallsAreRefusedNamingTheKey) {
-    const auto error = [](const std::string& text) {
-        return test::messageOf([&] { parseCaseString(text, "case.toml"); });
-    };
+    const auto error = test::caseFileError;
     test::expectContains(error("[walls.side]\nfriction = -0.1\n"),
                          "case.toml:2: 'walls.side.friction': expected a friction coefficient "
                          ">= 0, got -0.1");

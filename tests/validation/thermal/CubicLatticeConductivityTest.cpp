@@ -14,12 +14,12 @@
 namespace tdem {
 namespace {
 
-constexpr double radius = 0.002;
-constexpr double pair_overlap = 4e-6;
-constexpr double wall_overlap = 1.5e-6;
-constexpr double kappa = 205.0;
-constexpr double bottom_temperature = 500.0;
-constexpr double top_temperature = 400.0;
+constexpr double kCubicRadius = 0.002;
+constexpr double kCubicPairOverlap = 4e-6;
+constexpr double kCubicWallOverlap = 1.5e-6;
+constexpr double kCubicKappa = 205.0;
+constexpr double kCubicBottomTemperature = 500.0;
+constexpr double kCubicTopTemperature = 400.0;
 
 struct Lattice {
     test::Bed bed;
@@ -30,33 +30,34 @@ struct Lattice {
 Lattice lattice(int nx, int ny, int nz, const std::string& law, ContactRadiusModel model) {
     Lattice out;
     test::Bed& bed = out.bed;
-    bed.materials = {test::material(kappa, 900.0)};
-    const double s = 2.0 * radius - pair_overlap;
+    bed.materials = {test::material(kCubicKappa, 900.0)};
+    const double s = 2.0 * kCubicRadius - kCubicPairOverlap;
     for (int k = 0; k < nz; ++k) {
         for (int j = 0; j < ny; ++j) {
             for (int i = 0; i < nx; ++i) {
-                bed.particles.add({i * s, j * s, radius - wall_overlap + k * s}, radius, 0, 450.0);
+                bed.particles.add({i * s, j * s, kCubicRadius - kCubicWallOverlap + k * s},
+                                  kCubicRadius, 0, 450.0);
             }
         }
     }
-    out.height = 2.0 * (radius - wall_overlap) + (nz - 1) * s;
+    out.height = 2.0 * (kCubicRadius - kCubicWallOverlap) + (nz - 1) * s;
     out.area = nx * ny * s * s;
     bed.walls.walls.push_back({"bottom", test::plane(0.0, 1.0), 0, {}});
     bed.walls.walls.push_back({"plate", test::plane(out.height, -1.0), 0, {}});
-    bed.conditions = {WallThermalCondition::fixed(bottom_temperature),
-                      WallThermalCondition::fixed(top_temperature)};
+    bed.conditions = {WallThermalCondition::fixed(kCubicBottomTemperature),
+                      WallThermalCondition::fixed(kCubicTopTemperature)};
     bed.build({parseConductanceLaw(law), model});
     return out;
 }
 
 double exactKappaEff(int nz, const std::string& law, ContactRadiusModel model) {
     const double f = model == ContactRadiusModel::geometric ? 2.0 : 1.0;
-    const double a_pair = std::sqrt(f * 0.5 * radius * pair_overlap);
-    const double a_wall = std::sqrt(f * radius * wall_overlap);
-    const double column = 2.0 * test::referenceHalfResistance(law, kappa, a_wall) +
-                          (nz - 1) * 2.0 * test::referenceHalfResistance(law, kappa, a_pair);
-    const double s = 2.0 * radius - pair_overlap;
-    const double height = 2.0 * (radius - wall_overlap) + (nz - 1) * s;
+    const double a_pair = std::sqrt(f * 0.5 * kCubicRadius * kCubicPairOverlap);
+    const double a_wall = std::sqrt(f * kCubicRadius * kCubicWallOverlap);
+    const double column = 2.0 * test::referenceHalfResistance(law, kCubicKappa, a_wall) +
+                          (nz - 1) * 2.0 * test::referenceHalfResistance(law, kCubicKappa, a_pair);
+    const double s = 2.0 * kCubicRadius - kCubicPairOverlap;
+    const double height = 2.0 * (kCubicRadius - kCubicWallOverlap) + (nz - 1) * s;
     return height / (column * s * s);
 }
 
@@ -74,7 +75,7 @@ TEST(CubicLatticeConductivity, SteadyKappaEffIsTheExactLatticeValue) {
             static_cast<std::size_t>((nx - 1) * ny * nz + nx * (ny - 1) * nz + nx * ny * (nz - 1)));
         ASSERT_EQ(l.bed.graph.wallLinkCount(), static_cast<std::size_t>(2 * nx * ny));
         const SteadyState steady = solveSteadyState(l.bed.particles, l.bed.graph);
-        const double dT = bottom_temperature - top_temperature;
+        const double dT = kCubicBottomTemperature - kCubicTopTemperature;
         const double kappa_eff =
             effectiveConductivity(steady.wall_heat_flow[0], l.height, l.area, dT);
         // A sparse direct solve of 72 unknowns: round-off ~1e-14 relative.
@@ -94,15 +95,16 @@ TEST(CubicLatticeConductivity, SteadyKappaEffIsTheExactLatticeValue) {
 
 TEST(CubicLatticeConductivity, TallColumnApproachesPairConductanceOverDiameter) {
     const std::string law = "kiani-jalali";
-    const double a_pair = std::sqrt(radius * pair_overlap);
-    const double k_pair = 1.0 / (2.0 * test::referenceHalfResistance(law, kappa, a_pair));
-    const double limit = k_pair / (2.0 * radius);
+    const double a_pair = std::sqrt(kCubicRadius * kCubicPairOverlap);
+    const double k_pair = 1.0 / (2.0 * test::referenceHalfResistance(law, kCubicKappa, a_pair));
+    const double limit = k_pair / (2.0 * kCubicRadius);
     double previous_gap = 1.0;
     for (const int nz : {5, 50, 500}) {
         Lattice l = lattice(1, 1, nz, law, ContactRadiusModel::geometric);
         const SteadyState steady = solveSteadyState(l.bed.particles, l.bed.graph);
-        const double kappa_eff = effectiveConductivity(steady.wall_heat_flow[0], l.height, l.area,
-                                                       bottom_temperature - top_temperature);
+        const double kappa_eff =
+            effectiveConductivity(steady.wall_heat_flow[0], l.height, l.area,
+                                  kCubicBottomTemperature - kCubicTopTemperature);
         EXPECT_NEAR(kappa_eff, exactKappaEff(nz, law, ContactRadiusModel::geometric),
                     1e-9 * kappa_eff);
         const double gap = std::abs(kappa_eff / limit - 1.0);
