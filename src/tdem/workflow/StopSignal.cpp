@@ -24,6 +24,18 @@ void installStopSignalHandlers() {
     std::signal(SIGINT, recordStopSignal);
 }
 
+StopSignalScope::StopSignalScope()
+    : m_previous_term(std::signal(SIGTERM, recordStopSignal)),
+      m_previous_int(std::signal(SIGINT, recordStopSignal)) {
+    g_stop_signal.store(0, std::memory_order_relaxed);
+}
+
+StopSignalScope::~StopSignalScope() {
+    std::signal(SIGTERM, m_previous_term == SIG_ERR ? SIG_DFL : m_previous_term);
+    std::signal(SIGINT, m_previous_int == SIG_ERR ? SIG_DFL : m_previous_int);
+    g_stop_signal.store(0, std::memory_order_relaxed);
+}
+
 int pendingStopSignal() noexcept {
     return g_stop_signal.load(std::memory_order_relaxed);
 }

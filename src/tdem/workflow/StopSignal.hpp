@@ -15,6 +15,22 @@ namespace tdem {
 /// name and renamed, so none is left half-written whenever the run ends.
 void installStopSignalHandlers();
 
+/// installStopSignalHandlers() for one run inside a host that has its own handlers (the Python
+/// module: Python's SIGINT handler only records the signal for the interpreter, which does not run
+/// while the GIL is released for a whole run, so Ctrl-C would wait for the run's end). Forgets any
+/// signal a previous run left pending, and puts the host's handlers back when it ends.
+class StopSignalScope {
+public:
+    StopSignalScope();
+    ~StopSignalScope();
+    StopSignalScope(const StopSignalScope&) = delete;
+    StopSignalScope& operator=(const StopSignalScope&) = delete;
+
+private:
+    void (*m_previous_term)(int);
+    void (*m_previous_int)(int);
+};
+
 /// The stop signal received since the handlers were installed (SIGTERM or SIGINT), 0 when none.
 int pendingStopSignal() noexcept;
 
