@@ -38,6 +38,16 @@ if(TDEM_MPI AND NOT MPI_CXX_FOUND)
     message(FATAL_ERROR "TDEM_MPI is ON but no MPI was found: install libopenmpi-dev "
                         "(scripts/install-deps) or configure with -DTDEM_MPI=OFF")
 endif()
+# hypre, the distributed solver of the static heat stage's steady and implicit solves under MPI
+# (parallel/HypreSolve): needed by an MPI build only; the serial build solves with Eigen alone.
+if(TDEM_MPI)
+    list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+    find_package(HYPRE)
+    if(NOT HYPRE_FOUND)
+        message(FATAL_ERROR "TDEM_MPI is ON but hypre was not found: install libhypre-dev "
+                            "(scripts/install-deps) or configure with -DTDEM_MPI=OFF")
+    endif()
+endif()
 
 find_package(OpenMP REQUIRED)
 find_package(fmt REQUIRED)
@@ -90,7 +100,7 @@ function(tdem_library_settings target)
     target_compile_definitions(${target} PUBLIC TDEM_VERSION="${PROJECT_VERSION}"
                                                 TDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     if(TDEM_MPI)
-        target_link_libraries(${target} PUBLIC MPI::MPI_CXX)
+        target_link_libraries(${target} PUBLIC MPI::MPI_CXX PRIVATE HYPRE::HYPRE)
         target_compile_definitions(${target} PUBLIC TDEM_MPI)
     endif()
 endfunction()

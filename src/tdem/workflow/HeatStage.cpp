@@ -12,6 +12,8 @@
 #include "tdem/io/Csv.hpp"
 #include "tdem/io/ParticleFile.hpp"
 #include "tdem/neighbor/ContactSearch.hpp"
+#include "tdem/parallel/Communicator.hpp"
+#include "tdem/parallel/DistributedHeat.hpp"
 #include "tdem/solver/HeatBalance.hpp"
 #include "tdem/solver/HeatSolver.hpp"
 #include "tdem/solver/HeatStability.hpp"
@@ -24,6 +26,8 @@
 #include <chrono>
 #include <cmath>
 #include <fmt/core.h>
+#include <functional>
+#include <memory>
 #include <numbers>
 
 namespace tdem {
@@ -63,7 +67,20 @@ struct TransientInputs {
     std::size_t bottom;                       ///< the floor's wall index
     std::size_t top;                          ///< the plate's
     double probe_steady;                      ///< the probe's steady temperature [K]
+    DistributedHeat* distributed;             ///< under MPI (several ranks), else null
 };
+
+/// What march() steps the bed with: HeatSolver on the whole network (one rank), or the
+/// distributed network, which gathers the temperatures into the bed after each advance.
+struct HeatStepper {
+    std::function<std::size_t(Particles&, double duration, double max_dt)> advance;
+    std::function<HeatBalance()> balance;
+};
+
+/// Output goes from rank 0 only (every rank holds the same gathered bed and records).
+bool writesOutput() {
+    return Communicator().rank() == 0;
+}
 
 /// The temperatures recorded while the bed heats.
 struct HeatRecords {
@@ -99,7 +116,7 @@ double heatFraction(const HeatConfig& heat, double now, double distance) {
 /// Integrates from event to event (profile times, probe times, the end), recording the probe,
 /// the profiles and the heat books at each. Until steady, the end is the first probe time past
 /// the last profile time at which the probe is within the tolerance, or max_duration.
-HeatRecords march(const TransientInputs& in, HeatSolver& solver, Particles& bed,
+HeatRecords march(const TransientInputs& in, const HeatStepper& solver, Particles& bed,
                   Progress& progress) {
     const HeatConfig& heat = *in.config.heat;
     const std::vector<double>& profile_times = in.profile_times;
@@ -123,10 +140,10 @@ HeatRecords march(const TransientInputs& in, HeatSolver& solver, Particles& bed,
             next_probe += heat.probe_interval;
         }
         if (event > now) {
-            records.steps += solver.advance(bed, in.graph, event - now, heat.dt);
+            records.steps += solver.advance(bed, event - now, heat.dt);
             now = event;
         }
-        const HeatBalance& balance = solver.balance();
+        const HeatBalance balance = solver.balance();
         records.books.addRow({now, storedHeat(bed), balance.wall_heat_flow[in.bottom],
                               balance.wall_heat_flow[in.top], balance.wallHeatIn()});
         records.probe_times.push_back(now);
@@ -172,6 +189,9 @@ void noteLongTail(const CharacteristicTime& tau, double end_time, double steady_
         "set heat.duration = \"steady\"",
         100.0 * tail, tau.tau, end_time, 100.0 * kTauTailLimit, 100.0 * steady_distance);
     summary["tau_tail_warning"] = text;
+    if (!writesOutput()) {
+        return;
+    }
     fmt::print(stderr, "tdem: warning: {}: {}\n", dir.string(), text);
 }
 
@@ -186,7 +206,7 @@ void noteEnd(const HeatConfig& heat, const HeatRecords& r, const std::filesystem
     }
     summary["steady_tolerance"] = heat.steady_tolerance;
     summary["steady_reached"] = r.steady_reached;
-    if (!r.steady_reached) {
+    if (!r.steady_reached && writesOutput()) {
         fmt::print(stderr,
                    "tdem: warning: {}: heat.max_duration = {:.6g} s reached before the mid-height "
                    "probe was steady (its distance to the steady value is {:.3g} of the initial "
@@ -202,7 +222,19 @@ void runTransient(const TransientInputs& in, Particles& bed, const std::filesyst
     const HeatConfig& heat = *in.config.heat;
     const HeightBins& bins = in.bins;
     HeatSolver solver(in.settings);
-    const HeatRecords r = march(in, solver, bed, progress);
+    HeatStepper stepper;
+    if (in.distributed) {
+        stepper.advance = [&in](Particles& whole, double duration, double max_dt) {
+            return in.distributed->advance(whole, duration, max_dt);
+        };
+        stepper.balance = [&in] { return in.distributed->balance(); };
+    } else {
+        stepper.advance = [&](Particles& whole, double duration, double max_dt) {
+            return solver.advance(whole, in.graph, duration, max_dt);
+        };
+        stepper.balance = [&solver] { return solver.balance(); };
+    }
+    const HeatRecords r = march(in, stepper, bed, progress);
     const Slab1D slab{in.length, heat.bottom_temperature, heat.top_temperature,
                       heat.initial_temperature};
     std::vector<double> heights(bins.count);
@@ -245,10 +277,12 @@ void runTransient(const TransientInputs& in, Particles& bed, const std::filesyst
         // Mid-height never moves: tau is 0/0 (docs/models.md, "Analysis").
         summary["tau"] = Json();
     }
-    profile.write(dir / "profile.csv");
-    probe.write(dir / "probe.csv");
-    r.books.write(dir / "heat.csv");
-    const HeatBalance& balance = solver.balance();
+    if (writesOutput()) {
+        profile.write(dir / "profile.csv");
+        probe.write(dir / "probe.csv");
+        r.books.write(dir / "heat.csv");
+    }
+    const HeatBalance balance = stepper.balance();
     noteEnd(heat, r, dir, summary);
     summary["dt"] = heat.dt;
     summary["steps"] = r.steps;
@@ -373,6 +407,14 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
     const std::size_t bottom = *walls.find("bottom");
     const std::size_t top = *walls.find("plate");
     requireWallPath(config, graph, bed, bottom, top, plate_z, dir);
+    // Under MPI the solves run over the ranks (parallel/DistributedHeat); the whole-bed network
+    // above still gives the contact counts, the wall path and the affine estimate.
+    std::unique_ptr<DistributedHeat> distributed;
+    if (Communicator().size() > 1) {
+        distributed =
+            std::make_unique<DistributedHeat>(bed, materials, walls, conditions, settings,
+                                              config.gas ? config.gas->properties.cutoff : 0.0);
+    }
 
     const double length = plate_z;
     const double area = std::numbers::pi * config.container.radius * config.container.radius;
@@ -383,7 +425,8 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
 
     // The steady network first: kappa_eff and the steady temperatures tau needs.
     Particles steady_bed = bed;
-    const SteadyState steady = solveSteadyState(steady_bed, graph);
+    const SteadyState steady =
+        distributed ? distributed->solveSteady(steady_bed) : solveSteadyState(steady_bed, graph);
     const double delta_t = heat.bottom_temperature - heat.top_temperature;
     Json summary = Json::object();
     summary["model"] = conductanceLawName(settings.conductance.law);
@@ -420,15 +463,17 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
                                                   : std::isfinite(estimated_tau)
                                                       ? steadyProfileTimes(estimated_tau)
                                                       : std::vector<double>{};
-        const TransientInputs in{config,        settings,       graph,         bins,   weights,
-                                 probe_weights, solid_fraction, profile_times, length, bottom,
-                                 top,           probe_steady};
+        const TransientInputs in{
+            config,        settings, graph,  bins, weights,      probe_weights,    solid_fraction,
+            profile_times, length,   bottom, top,  probe_steady, distributed.get()};
         runTransient(in, bed, dir, progress, summary);
     }
     summary["probe_steady_temperature"] = probe_steady;
     summary["wall_time_s"] = secondsSince(start);
-    writeParticlesCsv(dir / "state.csv", bed);
-    writeJsonFile(dir / "summary.json", summary);
+    if (writesOutput()) {
+        writeParticlesCsv(dir / "state.csv", bed);
+        writeJsonFile(dir / "summary.json", summary);
+    }
     return summary;
 }
 

@@ -1,0 +1,109 @@
+#pragma once
+
+#include "tdem/core/Material.hpp"
+#include "tdem/core/Particles.hpp"
+#include "tdem/geometry/Wall.hpp"
+#include "tdem/parallel/Communicator.hpp"
+#include "tdem/parallel/DomainGrid.hpp"
+#include "tdem/parallel/GhostExchange.hpp"
+#include "tdem/parallel/HypreSolve.hpp"
+#include "tdem/solver/HeatBalance.hpp"
+#include "tdem/solver/HeatSettings.hpp"
+#include "tdem/solver/HeatSteady.hpp"
+#include "tdem/thermal/ConductanceGraph.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace tdem {
+
+/// The static heat stage's network over the ranks (docs/reliability.md, "Heat under MPI"). Every
+/// rank constructs it from the same whole bed (a SavedBed: particles in id order, setDerived
+/// called, temperatures and sources set); each then owns the particles of its sub-domain (a
+/// DomainGrid over the bed's box, as DistributedDem), fetches as ghosts the particles of other
+/// ranks within the contact reach, finds its particles' contacts among them and builds their
+/// conductances with ConductanceGraph (the same formulas on the same positions as a serial run's
+/// network, so a pair across a cut has the same conductance, bit for bit, on both ranks). A rank
+/// owns the matrix rows of its particles, numbered by rank offset + local position.
+///
+/// The steady solve and each implicit step are one hypre BoomerAMG-PCG solve (HyprePcg, relative
+/// tolerance kHypreRelativeTolerance); the explicit step exchanges the ghosts' temperatures each
+/// step. Each particle's heat flow is summed over its links in the order of its partners' ids,
+/// and every total (wall heat flows, stored heat, the books) over particles in id order, so no
+/// result depends on where the cuts fall. Every method is collective.
+class DistributedHeat {
+public:
+    /// `walls` and `conditions` as for ConductanceGraph::build; `contact_reach` as for
+    /// findContacts (a gas's cutoff, 0 in vacuum). `grid`: decompositionFor() unless given.
+    DistributedHeat(const Particles& whole, std::vector<Material> materials, const Walls& walls,
+                    std::vector<WallThermalCondition> conditions, HeatSettings settings,
+                    double contact_reach, std::optional<DomainGrid> grid = std::nullopt);
+    ~DistributedHeat();
+    DistributedHeat(const DistributedHeat&) = delete;
+    DistributedHeat& operator=(const DistributedHeat&) = delete;
+
+    /// solveSteadyState() over the ranks: writes the steady temperatures and heat flows (the
+    /// residuals) of every particle into `whole` (every rank's copy, in id order).
+    SteadyState solveSteady(Particles& whole);
+
+    /// One step of length dt [s] of HeatSettings::method (HeatSolver's scheme and books).
+    void step(double dt);
+    /// HeatSolver::advance(): equal steps no longer than `max_dt`, then the temperatures and
+    /// heat flows into `whole`. Returns the step count.
+    std::size_t advance(Particles& whole, double duration, double max_dt);
+    /// The books so far (HeatSolver's).
+    HeatBalance balance() const;
+
+    /// This rank's particles: [0, localCount()) its own, then ghosts.
+    const Particles& particles() const noexcept { return m_particles; }
+    const ConductanceGraph& graph() const noexcept { return m_graph; }
+    const DomainGrid& grid() const noexcept { return m_grid; }
+    /// The last hypre solve's iterations and residual.
+    const KrylovReport& lastSolve() const noexcept { return m_last_solve; }
+
+private:
+    struct Link {
+        std::uint32_t partner;
+        double conductance;
+    };
+    void buildLinks();
+    void shareWithGhosts(std::vector<double>& values);
+    double heatFlowOf(std::size_t p, std::span<const double> temperature) const;
+    void finishStep(double dt, std::span<const double> booked);
+    void solveImplicit(double dt, double theta, std::vector<double>& booked);
+    void checkStability(double dt);
+    std::vector<double> clusterLabels();
+    void setFloatingTemperatures(std::span<const double> label, std::vector<double>& temperature);
+    std::unique_ptr<HyprePcg> steadyMatrix(std::span<const double> label, std::vector<double>& row);
+    /// Every wall's heat flow into the bed at `temperature`, its links summed in id order.
+    std::vector<double> wallHeatFlows(std::span<const double> temperature) const;
+    void gatherInto(Particles& whole, std::span<const double> temperature,
+                    std::span<const double> heat_flow) const;
+
+    Communicator m_comm;
+    DomainGrid m_grid;
+    Particles m_particles;
+    GhostExchange m_ghosts;
+    std::vector<Material> m_materials;
+    HeatSettings m_settings;
+    ConductanceGraph m_graph;
+    std::vector<double> m_capacity;
+    // Each local particle's links, partners in id order (CSR), and its wall links.
+    std::vector<std::uint32_t> m_link_offsets;
+    std::vector<Link> m_links;
+    int m_row_first = 0;                  ///< global row of local particle 0
+    std::vector<int> m_row;               ///< global row of every particle here (locals and ghosts)
+    std::vector<double> m_wall_heat_in;   ///< per wall [J]
+    std::vector<double> m_wall_heat_flow; ///< last step's, per wall [W]
+    double m_source_total = 0.0;          ///< sum of every particle's source, id order [W]
+    double m_source_heat_in = 0.0;
+    double m_time = 0.0;
+    double m_stable_dt = -1.0; ///< the explicit bound over every rank (< 0: not yet computed)
+    std::unique_ptr<HyprePcg> m_implicit;
+    double m_implicit_scaled_dt = 0.0;
+    KrylovReport m_last_solve;
+};
+
+} // namespace tdem

@@ -1,0 +1,213 @@
+// The static heat network over the ranks (parallel/DistributedHeat) against the serial solvers
+// on the whole bed (solveSteadyState, HeatSolver) and against the exact series sum of a lattice
+// (docs/reliability.md, "Heat under MPI").
+
+#include "tdem/parallel/DistributedHeat.hpp"
+
+#include "Distributed.hpp"
+#include "tdem/geometry/Wall.hpp"
+#include "tdem/neighbor/ContactSearch.hpp"
+#include "tdem/solver/HeatSolver.hpp"
+#include "tdem/solver/HeatStability.hpp"
+#include "tdem/solver/HeatSteady.hpp"
+
+#include <cmath>
+#include <random>
+
+namespace tdem::test {
+namespace {
+
+constexpr double kHeatLatticeRadius = 0.001;
+constexpr double kHeatBottom = 500.0;
+constexpr double kHeatTop = 400.0;
+constexpr double kHeatInitial = 300.0;
+
+/// The beds of these tests: spheres of radius R on a cubic lattice of spacing 1.99 R, each
+/// moved by up to `jitter` R along each axis and its radius changed by up to `jitter` R (a
+/// random network: every overlap, so every conductance, differs), between the floor z = 0 and a
+/// plate overlapping the top layer as the floor the bottom one. Every `rattler_every`-th sphere
+/// (0: none) is shrunk to R / 2: it touches nothing and floats.
+struct HeatLattice {
+    Particles particles;
+    Walls walls;
+    std::vector<Material> materials;
+    std::vector<WallThermalCondition> conditions;
+};
+
+HeatLattice heatLattice(int side, int layers, double jitter, std::size_t rattler_every) {
+    const double r = kHeatLatticeRadius;
+    const double spacing = 1.99 * r;
+    std::mt19937_64 random(19);
+    std::uniform_real_distribution<double> shift(-jitter * r, jitter * r);
+    HeatLattice bed;
+    for (int z = 0; z < layers; ++z) {
+        for (int y = 0; y < side; ++y) {
+            for (int x = 0; x < side; ++x) {
+                const Vec3 at{(x - 0.5 * (side - 1)) * spacing + shift(random),
+                              (y - 0.5 * (side - 1)) * spacing + shift(random),
+                              0.995 * r + z * spacing + shift(random)};
+                const std::size_t k = bed.particles.add(at, r + shift(random), 0, kHeatInitial);
+                bed.particles.id[k] = static_cast<std::uint32_t>(k);
+                const bool interior = x > 0 && y > 0 && z > 0 && z + 1 < layers;
+                if (rattler_every > 0 && interior && k % rattler_every == 0) {
+                    bed.particles.radius[k] = 0.5 * r;
+                }
+            }
+        }
+    }
+    double top = 0.0;
+    for (std::size_t k = 0; k < bed.particles.size(); ++k) {
+        top = std::max(top, bed.particles.position[k].z);
+    }
+    Material glass;
+    glass.density = 2500.0;
+    glass.conductivity = 1.0;
+    glass.heat_capacity = 800.0;
+    bed.materials = {glass, glass};
+    bed.particles.setDerived(bed.materials);
+    bed.walls = cylinderContainer(side * spacing, top + 0.995 * r, 1);
+    bed.conditions.assign(bed.walls.size(), WallThermalCondition::adiabatic());
+    bed.conditions[*bed.walls.find("bottom")] = WallThermalCondition::fixed(kHeatBottom);
+    bed.conditions[*bed.walls.find("plate")] = WallThermalCondition::fixed(kHeatTop);
+    return bed;
+}
+
+ConductanceGraph wholeGraph(const HeatLattice& bed, const HeatSettings& settings) {
+    PairContacts pairs;
+    WallContacts walls;
+    findContacts(bed.particles, bed.walls, pairs, walls);
+    ConductanceGraph graph;
+    graph.build(bed.particles, bed.materials, pairs, walls, bed.conditions, settings.conductance);
+    return graph;
+}
+
+DistributedHeat distributedOver(const HeatLattice& bed, const HeatSettings& settings) {
+    return {bed.particles, bed.materials, bed.walls, bed.conditions, settings, 0.0};
+}
+
+double largestDifference(const Particles& a, const Particles& b) {
+    double largest = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        largest = std::max(largest, std::abs(a.temperature[k] - b.temperature[k]));
+    }
+    return largest;
+}
+
+} // namespace
+
+#ifdef TDEM_MPI
+
+// Columns of identical spheres, every layer at one height: the lateral contacts carry nothing
+// (no temperature difference across them) and each column is a series of 2 wall and layers - 1
+// pair conductances. The distributed steady solve gives that sum's heat flow to 1e-10: the
+// solver's relative residual 1e-14 times the network's condition number (a 12-sphere chain's
+// ~ 1e2) leaves ~1e-12.
+TEST(DistributedHeat, SteadyLatticeGivesTheSeriesSumOfItsColumns) {
+    const int side = 6;
+    const int layers = 12;
+    const HeatLattice bed = heatLattice(side, layers, 0.0, 0);
+    const HeatSettings settings;
+    const ConductanceGraph whole = wholeGraph(bed, settings);
+    const double k_pair = whole.pairConductance()[0];
+    const double k_wall = whole.wallLinkConductance()[0];
+    const double column = (kHeatBottom - kHeatTop) / (2.0 / k_wall + (layers - 1) / k_pair);
+    const double expected = side * side * column;
+
+    DistributedHeat heat = distributedOver(bed, settings);
+    Particles result = bed.particles;
+    const SteadyState steady = heat.solveSteady(result);
+    const std::size_t bottom = *bed.walls.find("bottom");
+    const std::size_t top = *bed.walls.find("plate");
+    EXPECT_NEAR(steady.wall_heat_flow[bottom], expected, 1e-10 * expected);
+    EXPECT_NEAR(steady.wall_heat_flow[top], -expected, 1e-10 * expected);
+    EXPECT_EQ(steady.floating_particles, 0U);
+    EXPECT_GT(heat.lastSolve().iterations, 0);
+    EXPECT_LE(heat.lastSolve().relative_residual, kHypreRelativeTolerance);
+}
+
+// A random network with rattlers: the distributed steady solve against Eigen's direct solve on
+// the whole bed. Heat flows and so kappa_eff to 1e-10 (relative), temperatures to 1e-10 of the
+// wall difference; the rattlers keep their temperature, as in the serial solve, exactly.
+TEST(DistributedHeat, SteadyRandomBedGivesTheSerialHeatFlowAndTemperatures) {
+    const HeatLattice bed = heatLattice(9, 12, 0.002, 37);
+    const HeatSettings settings;
+    Particles serial = bed.particles;
+    const SteadyState expected = solveSteadyState(serial, wholeGraph(bed, settings));
+    ASSERT_GT(expected.floating_particles, 0U);
+
+    DistributedHeat heat = distributedOver(bed, settings);
+    Particles result = bed.particles;
+    const SteadyState steady = heat.solveSteady(result);
+    for (std::size_t w = 0; w < bed.walls.size(); ++w) {
+        EXPECT_NEAR(steady.wall_heat_flow[w], expected.wall_heat_flow[w],
+                    1e-10 * std::abs(expected.wall_heat_flow[0]))
+            << "wall " << w;
+    }
+    EXPECT_EQ(steady.floating_particles, expected.floating_particles);
+    EXPECT_LE(largestDifference(result, serial), 1e-10 * (kHeatBottom - kHeatTop));
+    for (std::size_t k = 0; k < result.size(); ++k) {
+        if (result.radius[k] < 0.75 * kHeatLatticeRadius) {
+            EXPECT_EQ(result.temperature[k], kHeatInitial);
+        }
+    }
+}
+
+/// Steps `steps` times with dt on the whole bed (HeatSolver) and over the ranks; returns the
+/// largest temperature difference and checks both sets of books (`bitwise`: equal).
+double transientDifference(HeatMethod method, double dt, int steps, bool bitwise) {
+    const HeatLattice bed = heatLattice(8, 10, 0.002, 0);
+    HeatSettings settings;
+    settings.method = method;
+    const ConductanceGraph graph = wholeGraph(bed, settings);
+    Particles serial = bed.particles;
+    HeatSolver solver(settings);
+    DistributedHeat heat = distributedOver(bed, settings);
+    Particles result = bed.particles;
+    const double stored_start = storedHeat(bed.particles);
+    solver.advance(serial, graph, steps * dt, dt);
+    EXPECT_EQ(heat.advance(result, steps * dt, dt), static_cast<std::size_t>(steps));
+    const HeatBalance books = heat.balance();
+    const HeatBalance& serial_books = solver.balance();
+    // The books close to round-off of the stored heat (~ N C T eps).
+    const double stored_change = storedHeat(result) - stored_start;
+    const double round_off = 64 * 1e-16 * stored_start;
+    EXPECT_NEAR(stored_change, books.totalHeatIn(), round_off);
+    EXPECT_NEAR(books.wallHeatIn(), serial_books.wallHeatIn(), round_off);
+    EXPECT_EQ(books.time, serial_books.time);
+    for (std::size_t w = 0; w < bed.walls.size(); ++w) {
+        EXPECT_NEAR(books.wall_heat_flow[w], serial_books.wall_heat_flow[w],
+                    1e-10 * std::abs(serial_books.wall_heat_flow[0]));
+        if (bitwise) {
+            EXPECT_EQ(books.wall_heat_flow[w], serial_books.wall_heat_flow[w]);
+            EXPECT_EQ(books.wall_heat_in[w], serial_books.wall_heat_in[w]);
+        }
+    }
+    return largestDifference(result, serial);
+}
+
+// Backward Euler and Crank-Nicolson at ten times the explicit bound: each step one distributed
+// solve, to 1e-14 relative residual, so the temperatures follow the direct solve's to 1e-10 of
+// the wall difference.
+TEST(DistributedHeat, ImplicitStepsGiveTheSerialTemperatures) {
+    const HeatLattice bed = heatLattice(8, 10, 0.002, 0);
+    const double bound = explicitStableTimeStep(wholeGraph(bed, HeatSettings{}), bed.particles);
+    for (const HeatMethod method : {HeatMethod::backward_euler, HeatMethod::crank_nicolson}) {
+        EXPECT_LE(transientDifference(method, 10.0 * bound, 20, false),
+                  1e-10 * (kHeatBottom - kHeatTop))
+            << heatMethodName(method);
+    }
+}
+
+// Explicit steps at half the bound give the serial bits on any rank count: the conductances are
+// the same formulas on the same positions, each particle's heat flow is summed over its partners
+// in id order (the serial sum's order too: the whole bed's pairs are ordered by (i, j) and its
+// particles by id), and the walls' flows over their links in id order.
+TEST(DistributedHeat, ExplicitStepsGiveTheSerialBits) {
+    const HeatLattice bed = heatLattice(8, 10, 0.002, 0);
+    const double bound = explicitStableTimeStep(wholeGraph(bed, HeatSettings{}), bed.particles);
+    EXPECT_EQ(transientDifference(HeatMethod::explicit_euler, 0.5 * bound, 200, true), 0.0);
+}
+
+#endif
+
+} // namespace tdem::test
