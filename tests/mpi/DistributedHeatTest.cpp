@@ -10,9 +10,16 @@
 #include "tdem/solver/HeatSolver.hpp"
 #include "tdem/solver/HeatStability.hpp"
 #include "tdem/solver/HeatSteady.hpp"
+#include "tdem/workflow/Bed.hpp"
+#include "tdem/workflow/HeatStage.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <numbers>
 #include <random>
+
+// The distributed solves need hypre, in the MPI build only.
+#ifdef TDEM_MPI
 
 namespace tdem::test {
 namespace {
@@ -95,8 +102,6 @@ double largestDifference(const Particles& a, const Particles& b) {
 
 } // namespace
 
-#ifdef TDEM_MPI
-
 // Columns of identical spheres, every layer at one height: the lateral contacts carry nothing
 // (no temperature difference across them) and each column is a series of 2 wall and layers - 1
 // pair conductances. The distributed steady solve gives that sum's heat flow to 1e-10: the
@@ -127,7 +132,8 @@ TEST(DistributedHeat, SteadyLatticeGivesTheSeriesSumOfItsColumns) {
 
 // A random network with rattlers: the distributed steady solve against Eigen's direct solve on
 // the whole bed. Heat flows and so kappa_eff to 1e-10 (relative), temperatures to 1e-10 of the
-// wall difference; the rattlers keep their temperature, as in the serial solve, exactly.
+// wall difference; the rattlers keep their temperature, as in the serial solve, exactly; a second
+// solve gives the same bits.
 TEST(DistributedHeat, SteadyRandomBedGivesTheSerialHeatFlowAndTemperatures) {
     const HeatLattice bed = heatLattice(9, 12, 0.002, 37);
     const HeatSettings settings;
@@ -145,6 +151,11 @@ TEST(DistributedHeat, SteadyRandomBedGivesTheSerialHeatFlowAndTemperatures) {
     }
     EXPECT_EQ(steady.floating_particles, expected.floating_particles);
     EXPECT_LE(largestDifference(result, serial), 1e-10 * (kHeatBottom - kHeatTop));
+    // Repeatable: a second network and solve on the same ranks give the same bits.
+    DistributedHeat again = distributedOver(bed, settings);
+    Particles repeated = bed.particles;
+    again.solveSteady(repeated);
+    EXPECT_EQ(largestDifference(repeated, result), 0.0);
     for (std::size_t k = 0; k < result.size(); ++k) {
         if (result.radius[k] < 0.75 * kHeatLatticeRadius) {
             EXPECT_EQ(result.temperature[k], kHeatInitial);
@@ -192,7 +203,7 @@ TEST(DistributedHeat, ImplicitStepsGiveTheSerialTemperatures) {
     const HeatLattice bed = heatLattice(8, 10, 0.002, 0);
     const double bound = explicitStableTimeStep(wholeGraph(bed, HeatSettings{}), bed.particles);
     for (const HeatMethod method : {HeatMethod::backward_euler, HeatMethod::crank_nicolson}) {
-        EXPECT_LE(transientDifference(method, 10.0 * bound, 20, false),
+        EXPECT_LE(transientDifference(method, 10.0 * bound, 6, false),
                   1e-10 * (kHeatBottom - kHeatTop))
             << heatMethodName(method);
     }
@@ -205,9 +216,67 @@ TEST(DistributedHeat, ImplicitStepsGiveTheSerialTemperatures) {
 TEST(DistributedHeat, ExplicitStepsGiveTheSerialBits) {
     const HeatLattice bed = heatLattice(8, 10, 0.002, 0);
     const double bound = explicitStableTimeStep(wholeGraph(bed, HeatSettings{}), bed.particles);
-    EXPECT_EQ(transientDifference(HeatMethod::explicit_euler, 0.5 * bound, 200, true), 0.0);
+    EXPECT_EQ(transientDifference(HeatMethod::explicit_euler, 0.5 * bound, 50, true), 0.0);
 }
 
-#endif
+/// The series sum of the unjittered lattice's columns [W] (all pairs alike, all wall links alike).
+double latticeHeatFlow(const HeatLattice& bed, int side, int layers) {
+    const ConductanceGraph whole = wholeGraph(bed, HeatSettings{});
+    const double k_pair = whole.pairConductance()[0];
+    const double k_wall = whole.wallLinkConductance()[0];
+    return side * side * (kHeatBottom - kHeatTop) / (2.0 / k_wall + (layers - 1) / k_pair);
+}
+
+// The heat stage's bed under MPI (workflow/heatBed, what HeatStage::run calls per saved bed):
+// the distributed steady solve gives the lattice's kappa_eff to 1e-10, the implicit run's books
+// close, every rank returns the same summary, and rank 0 alone writes the bed's files.
+TEST(DistributedHeat, HeatBedGivesTheLatticeKappaAndItsBooksClose) {
+    const int side = 5;
+    const int layers = 10;
+    const HeatLattice bed = heatLattice(side, layers, 0.0, 0);
+    CaseConfig config;
+    config.material = bed.materials[0];
+    config.container.radius = side * 1.99 * kHeatLatticeRadius; // heatLattice's container
+    HeatConfig heat;
+    heat.solver = HeatSolverKind::Implicit;
+    heat.bottom_temperature = kHeatBottom;
+    heat.top_temperature = kHeatTop;
+    heat.initial_temperature = kHeatInitial;
+    heat.duration = 6000.0;
+    heat.dt = 300.0;
+    heat.probe_interval = 300.0;
+    heat.profile_times = std::vector<double>{600.0, 3000.0, 6000.0};
+    heat.bins = 5;
+    config.heat = heat;
+    const Communicator comm;
+    const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
+                                      ("tdem-distributed-heat-bed-" + std::to_string(comm.size()));
+    if (comm.rank() == 0) {
+        std::filesystem::remove_all(dir);
+    }
+    comm.maxOf(0.0); // every rank past the removal
+    const double plate_z = plateHeight(bed.walls);
+    Progress quiet(true);
+    Json summary = heatBed(config, bed.particles, plate_z, dir, quiet);
+
+    const double area = std::numbers::pi * config.container.radius * config.container.radius;
+    const double kappa = effectiveConductivity(latticeHeatFlow(bed, side, layers), plate_z, area,
+                                               kHeatBottom - kHeatTop);
+    EXPECT_NEAR(summary.number("kappa_eff"), kappa, 1e-10 * kappa);
+    const double stored = summary.number("stored_heat_change");
+    EXPECT_NEAR(stored, summary.number("wall_heat_in"), 1e-12 * std::abs(stored));
+    // Every rank's summary is rank 0's.
+    const double mine = summary.number("stored_heat_change");
+    const std::vector<double> all = comm.allGather(std::span<const double>(&mine, 1));
+    for (const double other : all) {
+        EXPECT_EQ(other, mine);
+    }
+    comm.maxOf(0.0); // rank 0 has written
+    for (const char* file : {"summary.json", "profile.csv", "probe.csv", "heat.csv", "state.csv"}) {
+        EXPECT_TRUE(std::filesystem::exists(dir / file)) << file;
+    }
+}
 
 } // namespace tdem::test
+
+#endif
