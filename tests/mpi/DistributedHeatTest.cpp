@@ -79,17 +79,34 @@ HeatLattice heatLattice(int side, int layers, double jitter, std::size_t rattler
     return bed;
 }
 
-ConductanceGraph wholeGraph(const HeatLattice& bed, const HeatSettings& settings) {
+/// The whole bed's network (`reach`: findContacts', the gas cutoff).
+ConductanceGraph wholeGraph(const HeatLattice& bed, const HeatSettings& settings,
+                            double reach = 0.0) {
     PairContacts pairs;
     WallContacts walls;
-    findContacts(bed.particles, bed.walls, pairs, walls);
+    findContacts(bed.particles, bed.walls, pairs, walls, reach);
     ConductanceGraph graph;
     graph.build(bed.particles, bed.materials, pairs, walls, bed.conditions, settings.conductance);
     return graph;
 }
 
-DistributedHeat distributedOver(const HeatLattice& bed, const HeatSettings& settings) {
-    return {bed.particles, bed.materials, bed.walls, bed.conditions, settings, 0.0};
+DistributedHeat distributedOver(const HeatLattice& bed, const HeatSettings& settings,
+                                double reach = 0.0, std::optional<DomainGrid> grid = std::nullopt) {
+    return {bed.particles, bed.materials, bed.walls, bed.conditions, settings, reach, grid};
+}
+
+/// N x 1 x 1 slabs along x whose first plane lies left of the bed: rank 0 owns nothing.
+DomainGrid gridWithAnEmptyRank(const Particles& bed, int ranks) {
+    Vec3 low;
+    Vec3 high;
+    boundingBox(bed, low, high);
+    DomainGrid grid(GridShape{{ranks, 1, 1}}, low, high);
+    std::vector<double> cuts;
+    for (int k = 1; k < ranks; ++k) {
+        cuts.push_back(k == 1 ? low.x - 1.0 : low.x + (high.x - low.x) * (k - 1) / (ranks - 1));
+    }
+    grid.setCuts(0, cuts);
+    return grid;
 }
 
 double largestDifference(const Particles& a, const Particles& b) {
@@ -217,6 +234,42 @@ TEST(DistributedHeat, ExplicitStepsGiveTheSerialBits) {
     const HeatLattice bed = heatLattice(8, 10, 0.002, 0);
     const double bound = explicitStableTimeStep(wholeGraph(bed, HeatSettings{}), bed.particles);
     EXPECT_EQ(transientDifference(HeatMethod::explicit_euler, 0.5 * bound, 50, true), 0.0);
+}
+
+// Air in the gaps (links up to half a radius apart, conducting through the gas only where the
+// spheres do not touch) and, on two or more ranks, a rank that owns no particle and no matrix
+// row: the steady solve still gives the serial heat flows to 1e-10 and explicit steps the serial
+// bits.
+TEST(DistributedHeat, GasLinksAndAnEmptyRankKeepTheSerialResults) {
+    const HeatLattice bed = heatLattice(7, 9, 0.002, 23);
+    HeatSettings settings;
+    settings.conductance.gas = GasGap{};
+    const double reach = settings.conductance.gas->cutoff;
+    const Communicator comm;
+    const DomainGrid grid = gridWithAnEmptyRank(bed.particles, comm.size());
+    const ConductanceGraph graph = wholeGraph(bed, settings, reach);
+    Particles serial = bed.particles;
+    const SteadyState expected = solveSteadyState(serial, graph);
+
+    DistributedHeat heat = distributedOver(bed, settings, reach, grid);
+    if (comm.size() > 1) {
+        EXPECT_EQ(heat.particles().localCount() == 0, comm.rank() == 0);
+    }
+    Particles result = bed.particles;
+    const SteadyState steady = heat.solveSteady(result);
+    EXPECT_NEAR(steady.wall_heat_flow[0], expected.wall_heat_flow[0],
+                1e-10 * std::abs(expected.wall_heat_flow[0]));
+    EXPECT_LE(largestDifference(result, serial), 1e-10 * (kHeatBottom - kHeatTop));
+
+    settings.method = HeatMethod::explicit_euler;
+    const double dt = 0.5 * explicitStableTimeStep(graph, bed.particles);
+    HeatSolver solver(settings);
+    serial = bed.particles;
+    result = bed.particles;
+    solver.advance(serial, graph, 20 * dt, dt);
+    heat.advance(result, 20 * dt, dt);
+    EXPECT_EQ(largestDifference(result, serial), 0.0);
+    EXPECT_EQ(heat.balance().wallHeatIn(), solver.balance().wallHeatIn());
 }
 
 /// The series sum of the unjittered lattice's columns [W] (all pairs alike, all wall links alike).
