@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <fmt/format.h>
 #include <limits>
@@ -293,8 +292,8 @@ void DistributedHeat::step(double dt) {
     case HeatMethod::explicit_euler: {
         checkStability(dt);
         m_ghosts.update(m_particles, m_comm);
-        const std::vector<double> booked = m_particles.temperature;
-        finishStep(dt, booked);
+        // finishStep reads the booked temperatures before it moves any (as HeatSolver's).
+        finishStep(dt, m_particles.temperature);
         return;
     }
     case HeatMethod::backward_euler:

@@ -41,6 +41,7 @@ void initialiseHypre() {
 struct HyprePcg::State {
     int first = 0;
     int count = 0;
+    double tolerance = 0.0;
     std::vector<int> indices; ///< first .. first + count - 1
     HYPRE_IJMatrix matrix = nullptr;
     HYPRE_IJVector b = nullptr;
@@ -81,6 +82,7 @@ HyprePcg::HyprePcg(const DistributedRows& rows, double tolerance)
     State& s = *m_state;
     s.first = rows.first;
     s.count = rows.count();
+    s.tolerance = tolerance;
     s.indices.resize(static_cast<std::size_t>(s.count));
     std::iota(s.indices.begin(), s.indices.end(), s.first);
     const int last = s.first + s.count - 1;
@@ -155,8 +157,7 @@ KrylovReport HyprePcg::solve(std::span<const double> b, std::span<double> x) {
         throw Error(fmt::format("the distributed heat solve (hypre BoomerAMG-PCG) stopped after "
                                 "{} iterations at a relative residual of {:.3g}, above {:.3g}; "
                                 "is a conductance or heat capacity not finite?",
-                                report.iterations, report.relative_residual,
-                                kHypreRelativeTolerance));
+                                report.iterations, report.relative_residual, s.tolerance));
     }
     return report;
 }
