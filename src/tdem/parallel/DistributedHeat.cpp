@@ -208,12 +208,15 @@ void DistributedHeat::finishStep(double dt, std::span<const double> booked) {
     for (std::size_t p = 0; p < local; ++p) {
         m_particles.heat_flow[p] = heatFlowOf(p, booked);
     }
-    // The wall totals as HeatSolver books them: each step's flow summed over the wall's links in
-    // id order (gathered from every rank), times dt.
-    const std::vector<double> flow = wallHeatFlows(booked);
-    for (std::size_t w = 0; w < flow.size(); ++w) {
-        m_wall_heat_flow[w] = flow[w];
-        m_wall_heat_in[w] += dt * flow[w];
+    const auto wall_particle = m_graph.wallLinkParticle();
+    const auto k_wall = m_graph.wallLinkConductance();
+    for (std::size_t l = 0; l < m_graph.wallLinkCount(); ++l) {
+        m_pending_flow.push_back(k_wall[l] *
+                                 (m_graph.wallLinkTemperature(l) - booked[wall_particle[l]]));
+    }
+    m_pending_dt.push_back(dt);
+    if (m_pending_dt.size() == kStepsPerBooking) {
+        bookWallFlows();
     }
     for (std::size_t p = 0; p < local; ++p) {
         m_particles.temperature[p] += dt * m_particles.heat_flow[p] / m_capacity[p];
@@ -290,6 +293,7 @@ void DistributedHeat::step(double dt) {
     }
     switch (m_settings.method) {
     case HeatMethod::explicit_euler: {
+        // The ghosts' temperatures of the step: one message per neighbour and axis.
         checkStability(dt);
         m_ghosts.update(m_particles, m_comm);
         // finishStep reads the booked temperatures before it moves any (as HeatSolver's).
@@ -336,7 +340,57 @@ std::vector<double> DistributedHeat::wallHeatFlows(std::span<const double> tempe
     return total;
 }
 
-HeatBalance DistributedHeat::balance() const {
+void DistributedHeat::bookWallFlows() {
+    // Every rank's link flows of the pending steps, on every rank: per link its id, its wall and
+    // one flow per step.
+    const std::size_t steps = m_pending_dt.size();
+    const std::size_t links = m_graph.wallLinkCount();
+    Bytes mine;
+    for (std::size_t l = 0; l < links; ++l) {
+        appendBytes(mine, m_particles.id[m_graph.wallLinkParticle()[l]]);
+        appendBytes(mine, static_cast<std::uint32_t>(m_graph.wallLinkWall()[l]));
+        for (std::size_t step = 0; step < steps; ++step) {
+            appendBytes(mine, m_pending_flow[step * links + l]);
+        }
+    }
+    const std::size_t record = 2 * sizeof(std::uint32_t) + steps * sizeof(double);
+    struct LinkFlows {
+        std::uint32_t id;
+        std::uint32_t wall;
+        const std::byte* flows;
+    };
+    std::vector<LinkFlows> all;
+    const std::vector<Bytes> parts =
+        m_comm.allToAll(std::vector<Bytes>(static_cast<std::size_t>(m_comm.size()), mine));
+    for (const Bytes& part : parts) {
+        for (std::size_t at = 0; at + record <= part.size(); at += record) {
+            LinkFlows r{0, 0, part.data() + at + 2 * sizeof(std::uint32_t)};
+            std::memcpy(&r.id, part.data() + at, sizeof(r.id));
+            std::memcpy(&r.wall, part.data() + at + sizeof(r.id), sizeof(r.wall));
+            all.push_back(r);
+        }
+    }
+    std::stable_sort(all.begin(), all.end(),
+                     [](const LinkFlows& a, const LinkFlows& b) { return a.id < b.id; });
+    // Then, step by step, as HeatSolver books: each wall's flow summed over its links in id
+    // order (the serial order of wall links, by wall and particle), times dt.
+    for (std::size_t step = 0; step < steps; ++step) {
+        std::fill(m_wall_heat_flow.begin(), m_wall_heat_flow.end(), 0.0);
+        for (const LinkFlows& r : all) {
+            double flow = 0.0;
+            std::memcpy(&flow, r.flows + step * sizeof(double), sizeof(flow));
+            m_wall_heat_flow[r.wall] += flow;
+        }
+        for (std::size_t w = 0; w < m_wall_heat_flow.size(); ++w) {
+            m_wall_heat_in[w] += m_pending_dt[step] * m_wall_heat_flow[w];
+        }
+    }
+    m_pending_flow.clear();
+    m_pending_dt.clear();
+}
+
+HeatBalance DistributedHeat::balance() {
+    bookWallFlows();
     HeatBalance books;
     books.time = m_time;
     books.source_heat_in = m_source_heat_in;

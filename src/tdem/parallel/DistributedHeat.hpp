@@ -54,8 +54,12 @@ public:
     /// HeatSolver::advance(): equal steps no longer than `max_dt`, then the temperatures and
     /// heat flows into `whole`. Returns the step count.
     std::size_t advance(Particles& whole, double duration, double max_dt);
-    /// The books so far (HeatSolver's).
-    HeatBalance balance() const;
+    /// The books so far (HeatSolver's, bit for bit where the flows are). The steps' wall flows
+    /// are gathered here (and every kStepsPerBooking steps), not each step.
+    HeatBalance balance();
+
+    /// Steps whose wall link flows are kept before they are gathered into the books.
+    static constexpr std::size_t kStepsPerBooking = 256;
 
     /// This rank's particles: [0, localCount()) its own, then ghosts.
     const Particles& particles() const noexcept { return m_particles; }
@@ -73,6 +77,7 @@ private:
     void shareWithGhosts(std::vector<double>& values);
     double heatFlowOf(std::size_t p, std::span<const double> temperature) const;
     void finishStep(double dt, std::span<const double> booked);
+    void bookWallFlows();
     void solveImplicit(double dt, double theta, std::vector<double>& booked);
     void checkStability(double dt);
     std::vector<double> clusterLabels();
@@ -98,6 +103,8 @@ private:
     std::vector<int> m_row;               ///< global row of every particle here (locals and ghosts)
     std::vector<double> m_wall_heat_in;   ///< per wall [J]
     std::vector<double> m_wall_heat_flow; ///< last step's, per wall [W]
+    std::vector<double> m_pending_flow;   ///< per step not yet booked, per wall link [W]
+    std::vector<double> m_pending_dt;     ///< those steps' dt [s]
     double m_source_total = 0.0;          ///< sum of every particle's source, id order [W]
     double m_source_heat_in = 0.0;
     double m_time = 0.0;
