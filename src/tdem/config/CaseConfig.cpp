@@ -20,6 +20,34 @@ Material wallMaterial(const CaseConfig& config, std::size_t wall) noexcept {
     return m;
 }
 
+std::vector<Material> sphereMaterials(const CaseConfig& config) {
+    std::vector<Material> out{config.material};
+    for (const NamedMaterial& m : config.materials) {
+        out.push_back(m.material);
+    }
+    return out;
+}
+
+std::vector<std::string> sphereMaterialNames(const CaseConfig& config) {
+    std::vector<std::string> out{kDefaultMaterialName};
+    for (const NamedMaterial& m : config.materials) {
+        out.push_back(m.name);
+    }
+    return out;
+}
+
+std::vector<Material> caseMaterials(const CaseConfig& config) {
+    std::vector<Material> out = sphereMaterials(config);
+    for (std::size_t w = 0; w < kContainerWalls.size(); ++w) {
+        out.push_back(wallMaterial(config, w));
+    }
+    return out;
+}
+
+std::uint16_t wallMaterialIndex(const CaseConfig& config, std::size_t wall) noexcept {
+    return static_cast<std::uint16_t>(1 + config.materials.size() + wall);
+}
+
 double neighborSkin(const SimulationConfig& simulation, double max_radius) noexcept {
     return simulation.neighbor_skin ? *simulation.neighbor_skin : 0.02 * max_radius;
 }
@@ -51,6 +79,22 @@ double insertionHeight(std::size_t count, double radius, double cylinder_radius,
     return static_cast<double>(count) * sphereVolume(radius) /
                (solid_fraction * std::numbers::pi * reach * reach) +
            2.0 * radius;
+}
+
+SizeMoments particleSizes(const ParticlesConfig& particles) {
+    return sizeMoments(particles.size, particles.radius);
+}
+
+double insertionHeight(const ParticlesConfig& particles, double cylinder_radius) {
+    if (particles.size.kind == SizeDistributionKind::Mono) {
+        return insertionHeight(particles.count, particles.radius, cylinder_radius,
+                               particles.insertion_solid_fraction);
+    }
+    const SizeMoments m = particleSizes(particles);
+    const double reach = cylinder_radius - m.largest;
+    return static_cast<double>(particles.count) * m.mean_volume /
+               (particles.insertion_solid_fraction * std::numbers::pi * reach * reach) +
+           2.0 * m.largest;
 }
 
 } // namespace tdem

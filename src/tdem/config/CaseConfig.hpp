@@ -9,6 +9,7 @@
 // A stage runs when its section is present (std::optional engaged), in the order settle, simulate,
 // compress, heat.
 
+#include "tdem/config/SizeDistribution.hpp"
 #include "tdem/core/Material.hpp"
 #include "tdem/core/Vec3.hpp"
 #include "tdem/thermal/ConductanceLaw.hpp"
@@ -96,6 +97,10 @@ struct ParticlesConfig {
     double insertion_solid_fraction = 0.3;
     /// Magnitude of a random initial velocity (uniform direction) [m/s]; 0 = start at rest.
     double initial_speed = 0.0;
+    /// The radii of inserted spheres; "mono" (the default): all `radius`.
+    SizeDistribution size;
+    /// The materials of inserted spheres by share of the spheres; empty: all [material].
+    MaterialMixture mixture;
 };
 
 /// [simulation]: the DEM integrator, shared by all mechanical stages.
@@ -231,10 +236,23 @@ struct OutputConfig {
     std::uint64_t checkpoint_steps = 0; ///< also one every this many DEM steps; 0: by time only
 };
 
+/// One [materials.<name>] table: a sphere material with its name.
+struct NamedMaterial {
+    std::string name;
+    Material material;
+};
+
+/// The name by which particle files and particles.materials call [material].
+inline constexpr const char* kDefaultMaterialName = "default";
+
 /// One case: everything a run needs.
 struct CaseConfig {
     std::filesystem::path source; ///< the case file, or "<built-in default case>"
     Material material;            ///< [material]: the particles (all SI, see Material)
+    /// [materials.<name>]: further sphere materials, by name in the case file's (alphabetical)
+    /// order; each key not given takes [material]'s value. Sphere material k of the run is
+    /// sphereMaterials()[k]: [material] first (named "default"), then these.
+    std::vector<NamedMaterial> materials;
     /// [wall_material]: the walls' material, same keys as [material]; absent: the particles'.
     std::optional<Material> wall_material;
     /// [walls.<name>] for the walls of kContainerWalls, in that order.
@@ -259,6 +277,16 @@ double mechanicalTimeStep(const SimulationConfig& simulation, const Material& ma
 /// [material]) with the wall's own keys of [walls.<name>] over it.
 Material wallMaterial(const CaseConfig& config, std::size_t wall) noexcept;
 
+/// The spheres' materials of a run: [material] (index 0), then each [materials.<name>] in order.
+std::vector<Material> sphereMaterials(const CaseConfig& config);
+/// Their names: kDefaultMaterialName, then the [materials.<name>] names.
+std::vector<std::string> sphereMaterialNames(const CaseConfig& config);
+/// The whole material table of a run: sphereMaterials(), then the walls of kContainerWalls in
+/// that order (wallMaterial()). With [material] alone: 0 the spheres, 1, 2, 3 the walls.
+std::vector<Material> caseMaterials(const CaseConfig& config);
+/// The index of container wall `wall` (of kContainerWalls) in caseMaterials().
+std::uint16_t wallMaterialIndex(const CaseConfig& config, std::size_t wall) noexcept;
+
 /// The Verlet-list skin [m]: simulation.neighbor_skin if set, else 0.01 diameters of a sphere of
 /// `max_radius` [m] (which the pipeline lets grow to `max_radius` while spheres move fast:
 /// DemSettings::max_skin).
@@ -269,5 +297,14 @@ double neighborSkin(const SimulationConfig& simulation, double max_radius) noexc
 /// region does not fit below container.height.
 double insertionHeight(std::size_t count, double radius, double cylinder_radius,
                        double solid_fraction) noexcept;
+
+/// The moments of the case's inserted radii: sizeMoments(particles.size, particles.radius).
+SizeMoments particleSizes(const ParticlesConfig& particles);
+
+/// The insertion height of the case's random bed [m]: insertionHeight() for "mono"; for a
+/// distribution count E[V] / (fraction pi (Rc - R_max)^2) + 2 R_max, from the expected volume
+/// (the drawn bed's solid fraction differs by the sampling error, a few percent for a few hundred
+/// spheres) and the annulus the largest sphere can reach.
+double insertionHeight(const ParticlesConfig& particles, double cylinder_radius);
 
 } // namespace tdem

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
@@ -25,6 +26,8 @@ constexpr std::array<std::string_view, 14> section_names{
     "compress",  "heat",          "gas",          "output"};
 /// The [walls.<name>] sections are tables inside the root's "walls".
 constexpr std::string_view walls_table = "walls";
+/// The [materials.<name>] sections (further sphere materials) are tables inside "materials".
+constexpr std::string_view materials_table = "materials";
 
 constexpr std::array<std::pair<std::string_view, ContainerType>, 2> container_names{{
     {"cylinder", ContainerType::Cylinder},
@@ -199,6 +202,21 @@ public:
             out.clear();
             for (std::size_t k = 0; k < array->size(); ++k) {
                 out.push_back(number(fmt::format("{}[{}]", key, k), (*array)[k], lineOf(*n)));
+            }
+        }
+    }
+    void read(std::string_view key, std::vector<std::string>& out) {
+        if (const toml::node* n = take(key)) {
+            const auto* array = n->as_array();
+            check(key, array != nullptr,
+                  fmt::format("expected an array of strings, got {}", typeName(*n)));
+            out.clear();
+            for (std::size_t k = 0; k < array->size(); ++k) {
+                const auto* text = (*array)[k].as_string();
+                check(key, text != nullptr,
+                      fmt::format("expected an array of strings, got {} at index {}",
+                                  typeName((*array)[k]), k));
+                out.push_back(text->get());
             }
         }
     }
@@ -377,6 +395,9 @@ void readContainer(Section& s, ContainerConfig& c) {
             "that too, or remove it");
 }
 
+void readSizeDistribution(Section& s, ParticlesConfig& p);
+void readMixture(Section& s, MaterialMixture& mixture);
+
 void readParticles(Section& s, ParticlesConfig& p, const std::filesystem::path& base_dir) {
     long long count = static_cast<long long>(p.count);
     s.read("count", count, 0, std::numeric_limits<std::uint32_t>::max());
@@ -392,7 +413,10 @@ void readParticles(Section& s, ParticlesConfig& p, const std::filesystem::path& 
         s.check("file", !file.empty(), "expected a file name, got an empty string");
         const std::filesystem::path path(file);
         p.file = path.is_absolute() || base_dir.empty() ? path : base_dir / path;
-        for (const char* key : {"count", "radius", "insertion_solid_fraction", "initial_speed"}) {
+        for (const char* key :
+             {"count", "radius", "insertion_solid_fraction", "initial_speed", "size_distribution",
+              "radii", "radius_fractions", "fractions_by", "mean_radius", "radius_std",
+              "min_radius", "max_radius", "materials", "material_fractions"}) {
             s.check(key, !s.has(key),
                     fmt::format("'{}' is for random insertion and cannot be combined with "
                                 "'particles.file'; remove one of them",
@@ -410,6 +434,8 @@ void readParticles(Section& s, ParticlesConfig& p, const std::filesystem::path& 
     s.read("initial_speed", p.initial_speed);
     s.check("initial_speed", p.initial_speed >= 0.0,
             rangeMessage("a speed >= 0 [m/s]", p.initial_speed));
+    readSizeDistribution(s, p);
+    readMixture(s, p.mixture);
 }
 
 void readSimulation(Section& s, SimulationConfig& c) {
@@ -649,20 +675,24 @@ void checkAcrossSections(const CaseConfig& c, Section& container, Section& parti
         particles.check("count", cylinder,
                         "random insertion fills a cylinder: set container.type = \"cylinder\" "
                         "or give 'particles.file'");
-        particles.check("radius", c.particles.radius < c.container.radius,
+        const double largest = particleSizes(c.particles).largest;
+        const SizeDistributionKind kind = c.particles.size.kind;
+        particles.check(kind == SizeDistributionKind::Mono       ? "radius"
+                        : kind == SizeDistributionKind::Discrete ? "radii"
+                                                                 : "max_radius",
+                        largest < c.container.radius,
                         fmt::format("a sphere of radius {} m does not fit in the cylinder of "
                                     "radius {} m (container.radius)",
-                                    formatShortest(c.particles.radius),
-                                    formatShortest(c.container.radius)));
+                                    formatShortest(largest), formatShortest(c.container.radius)));
         // The insertion region must fit below the container's top (docs/models.md, "Insertion").
-        const double needed =
-            insertionHeight(c.particles.count, c.particles.radius, c.container.radius,
-                            c.particles.insertion_solid_fraction);
+        const double needed = insertionHeight(c.particles, c.container.radius);
         particles.check("count", needed <= c.container.height,
-                        fmt::format("{} spheres of radius {} m at insertion_solid_fraction {} "
+                        fmt::format("{} spheres of {} {} m at insertion_solid_fraction {} "
                                     "need a cylinder {} m tall; container.height is {} m. Raise "
                                     "container.height or lower the count",
-                                    c.particles.count, formatShortest(c.particles.radius),
+                                    c.particles.count,
+                                    kind == SizeDistributionKind::Mono ? "radius" : "mean radius",
+                                    formatShortest(particleSizes(c.particles).mean_radius),
                                     formatShortest(c.particles.insertion_solid_fraction),
                                     fmt::format("{:.3g}", needed),
                                     formatShortest(c.container.height)));
@@ -745,6 +775,203 @@ void readWalls(const toml::table& root, const std::string& file, CaseConfig& con
     }
 }
 
+// --- Beds of several sizes and materials: [materials.<name>], the [particles] size distribution
+// and material mixture (docs/case-file.md, "[particles]" and "[materials.<name>]").
+
+constexpr std::array<std::pair<std::string_view, SizeDistributionKind>, 4> size_distribution_names{{
+    {"mono", SizeDistributionKind::Mono},
+    {"discrete", SizeDistributionKind::Discrete},
+    {"normal", SizeDistributionKind::Normal},
+    {"lognormal", SizeDistributionKind::LogNormal},
+}};
+constexpr std::array<std::pair<std::string_view, FractionBasis>, 2> fraction_basis_names{{
+    {"volume", FractionBasis::Volume},
+    {"number", FractionBasis::Number},
+}};
+constexpr std::array<std::string_view, 3> discrete_keys{"radii", "radius_fractions",
+                                                        "fractions_by"};
+constexpr std::array<std::string_view, 4> continuous_keys{"mean_radius", "radius_std", "min_radius",
+                                                          "max_radius"};
+/// Shares must sum to 1 to this; a typo (0.3 + 0.6) is refused, a rounded third (0.333...) not.
+constexpr double kShareSumTolerance = 1e-6;
+/// A truncation keeping less than this share of the distribution would redraw for ever.
+constexpr double kLeastAcceptance = 1e-3;
+
+/// Shares of `key`: as many as `parts`, each > 0, summing to 1.
+void checkShares(const Section& s, std::string_view key, const std::vector<double>& shares,
+                 std::size_t parts, std::string_view of) {
+    s.check(
+        key, shares.size() == parts,
+        fmt::format("expected {} shares, one per entry of {}, got {}", parts, of, shares.size()));
+    double sum = 0.0;
+    for (std::size_t k = 0; k < shares.size(); ++k) {
+        s.check(
+            key, shares[k] > 0.0,
+            fmt::format("expected shares > 0, got {} at index {}", formatShortest(shares[k]), k));
+        sum += shares[k];
+    }
+    s.check(key, std::abs(sum - 1.0) <= kShareSumTolerance,
+            fmt::format("expected shares summing to 1, got a sum of {}", formatShortest(sum)));
+}
+
+void checkContinuousSize(Section& s, const SizeDistribution& d, std::string_view kind) {
+    for (const std::string_view key : continuous_keys) {
+        s.check(key, s.has(key),
+                fmt::format("size_distribution = \"{}\" needs '{}' [m] (mean_radius and "
+                            "radius_std: the radius's mean and standard deviation before "
+                            "truncation; min_radius and max_radius: the bounds)",
+                            kind, key));
+    }
+    for (const auto& [key, value] :
+         {std::pair{"mean_radius", d.mean_radius}, std::pair{"radius_std", d.radius_std},
+          std::pair{"min_radius", d.min_radius}}) {
+        s.check(key, value > 0.0, rangeMessage("a length > 0 [m]", value));
+    }
+    s.check("max_radius", d.max_radius > d.min_radius,
+            fmt::format("expected max_radius > min_radius = {} [m], got {}",
+                        formatShortest(d.min_radius), formatShortest(d.max_radius)));
+    const double kept = sizeMoments(d, 0.0).acceptance;
+    s.check("min_radius", kept >= kLeastAcceptance,
+            fmt::format("the bounds [{}, {}] m keep only {:.3g} of the {} distribution (at least "
+                        "{:g} needed, or insertion would redraw for ever): widen them or move "
+                        "mean_radius between them",
+                        formatShortest(d.min_radius), formatShortest(d.max_radius), kept, kind,
+                        kLeastAcceptance));
+}
+
+void readSizeDistribution(Section& s, ParticlesConfig& p) {
+    SizeDistribution& d = p.size;
+    s.read("size_distribution", d.kind, size_distribution_names);
+    const std::string_view kind = nameOf(size_distribution_names, d.kind);
+    s.read("radii", d.radii);
+    s.read("radius_fractions", d.fractions);
+    s.read("fractions_by", d.fractions_by, fraction_basis_names);
+    for (const auto& [key, member] : {std::pair{"mean_radius", &SizeDistribution::mean_radius},
+                                      std::pair{"radius_std", &SizeDistribution::radius_std},
+                                      std::pair{"min_radius", &SizeDistribution::min_radius},
+                                      std::pair{"max_radius", &SizeDistribution::max_radius}}) {
+        s.read(key, d.*member);
+    }
+    const bool discrete = d.kind == SizeDistributionKind::Discrete;
+    const bool continuous =
+        d.kind == SizeDistributionKind::Normal || d.kind == SizeDistributionKind::LogNormal;
+    const auto belongs = [&](std::string_view key, bool ok, std::string_view to) {
+        s.check(key, ok || !s.has(key),
+                fmt::format("'{}' belongs to size_distribution = {}, and this case has \"{}\": "
+                            "set size_distribution or remove '{}'",
+                            key, to, kind, key));
+    };
+    belongs("radius", d.kind == SizeDistributionKind::Mono, "\"mono\" (one radius for all)");
+    for (const std::string_view key : discrete_keys) {
+        belongs(key, discrete, "\"discrete\"");
+    }
+    for (const std::string_view key : continuous_keys) {
+        belongs(key, continuous, "\"normal\" or \"lognormal\"");
+    }
+    if (discrete) {
+        s.check("radii", !d.radii.empty(),
+                "size_distribution = \"discrete\" needs 'radii' [m], e.g. [0.001, 0.002], and "
+                "'radius_fractions', e.g. [0.3, 0.7]");
+        checkAscending(s, "radii", d.radii, 0.0, true, "[m]");
+        checkShares(s, "radius_fractions", d.fractions, d.radii.size(), "radii");
+    } else if (continuous) {
+        checkContinuousSize(s, d, kind);
+    }
+}
+
+void readMixture(Section& s, MaterialMixture& mixture) {
+    s.read("materials", mixture.names);
+    s.read("material_fractions", mixture.fractions);
+    if (!s.has("materials")) {
+        s.check("material_fractions", !s.has("material_fractions"),
+                "'material_fractions' are the shares of 'materials': give the material names too");
+        return;
+    }
+    s.check("materials", !mixture.names.empty(),
+            "expected at least one material name (\"default\" is [material]); remove the key for "
+            "all spheres of [material]");
+    for (std::size_t k = 0; k < mixture.names.size(); ++k) {
+        const auto first = std::find(mixture.names.begin(), mixture.names.end(), mixture.names[k]);
+        s.check("materials", first - mixture.names.begin() == static_cast<std::ptrdiff_t>(k),
+                fmt::format("material \"{}\" is named twice (index {} and {})", mixture.names[k],
+                            first - mixture.names.begin(), k));
+    }
+    if (mixture.names.size() == 1 && !s.has("material_fractions")) {
+        mixture.fractions = {1.0};
+    }
+    s.check("material_fractions", mixture.names.size() == 1 || s.has("material_fractions"),
+            "several 'materials' need 'material_fractions': each one's share of the spheres");
+    checkShares(s, "material_fractions", mixture.fractions, mixture.names.size(), "materials");
+}
+
+/// The names in particles.materials must be sphere materials of the case.
+void checkMixture(const CaseConfig& c, const Section& particles) {
+    const std::vector<std::string> valid = sphereMaterialNames(c);
+    for (const std::string& name : c.particles.mixture.names) {
+        if (std::find(valid.begin(), valid.end(), name) == valid.end()) {
+            particles.fail("materials",
+                           unknownNameMessage(fmt::format("material \"{}\"", name), name, valid) +
+                               fmt::format(". Define it in a table [materials.{}] (\"{}\" is "
+                                           "[material])",
+                                           name, kDefaultMaterialName));
+        }
+    }
+}
+
+/// A material name that particle files can hold in a CSV field and that no index reads as.
+bool validMaterialName(std::string_view name) {
+    const auto word = [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+    };
+    return !name.empty() && std::isalpha(static_cast<unsigned char>(name.front())) &&
+           std::all_of(name.begin(), name.end(), word);
+}
+
+/// The root's "materials": [materials.<name>] tables, read over [material] into config.materials.
+void readNamedMaterials(const toml::table& root, const std::string& file, CaseConfig& config) {
+    const toml::node* node = root.get(materials_table);
+    if (node == nullptr) {
+        return;
+    }
+    const auto* tables = node->as_table();
+    if (tables == nullptr) {
+        throw Error(ErrorContext{file, lineOf(*node), std::string(materials_table)},
+                    fmt::format("expected tables [materials.<name>] (e.g. [materials.steel] "
+                                "with the keys of [material]), got {}",
+                                typeName(*node)));
+    }
+    for (auto&& [key, value] : *tables) {
+        const std::string name(key.str());
+        const ErrorContext at{file, static_cast<int>(key.source().begin.line),
+                              fmt::format("{}.{}", materials_table, name)};
+        if (!value.is_table()) {
+            throw Error(at, fmt::format("expected a table [materials.{}] with the keys of "
+                                        "[material], got {}",
+                                        name, typeName(value)));
+        }
+        if (name == kDefaultMaterialName || !validMaterialName(name)) {
+            throw Error(at, fmt::format("'{}' cannot name a material: a name starts with a letter "
+                                        "and holds letters, digits, '_' and '-', and \"{}\" is "
+                                        "[material]'s; rename the table",
+                                        name, kDefaultMaterialName));
+        }
+        Section s(value.as_table(), at.key, file);
+        NamedMaterial named{name, config.material};
+        readMaterial(s, named.material);
+        s.finish();
+        config.materials.push_back(std::move(named));
+    }
+    // 16-bit material indices, the three walls after the spheres'.
+    constexpr std::size_t kMostMaterials = 65535 - kContainerWalls.size();
+    if (config.materials.size() + 1 > kMostMaterials) {
+        throw Error(ErrorContext{file, lineOf(*node), std::string(materials_table)},
+                    fmt::format("{} materials, at most {} can be told apart",
+                                config.materials.size() + 1, kMostMaterials));
+    }
+}
+
+// --- end of beds of several sizes and materials.
+
 CaseConfig parseTable(const toml::table& root, const std::string& file,
                       const std::filesystem::path& base_dir) {
     CaseConfig config;
@@ -755,6 +982,9 @@ CaseConfig parseTable(const toml::table& root, const std::string& file,
         if (key.str() == walls_table) {
             checkWallsTable(node, file);
             continue;
+        }
+        if (key.str() == materials_table) {
+            continue; // readNamedMaterials checks it
         }
         if (std::find(sections.begin(), sections.end(), key.str()) == sections.end()) {
             throw Error(ErrorContext{file, line, std::string(key.str())},
@@ -777,6 +1007,7 @@ CaseConfig parseTable(const toml::table& root, const std::string& file,
         config.wall_material = config.material;
         readMaterial(wall_material, *config.wall_material);
     }
+    readNamedMaterials(root, file, config);
     Section container = section("container");
     readContainer(container, config.container);
     readWalls(root, file, config);
@@ -812,6 +1043,7 @@ CaseConfig parseTable(const toml::table& root, const std::string& file,
     }
     checkAcrossSections(config, container, particles, compress, heat);
     checkGas(config, gas);
+    checkMixture(config, particles);
     return config;
 }
 

@@ -60,6 +60,13 @@ public:
     void array(std::string_view key, const std::vector<double>& values) {
         line(key, tomlArray(values));
     }
+    void strings(std::string_view key, const std::vector<std::string>& values) {
+        std::string out = "[";
+        for (std::size_t k = 0; k < values.size(); ++k) {
+            out += std::string(k ? ", " : "") + quoted(std::string_view(values[k]));
+        }
+        line(key, out + "]");
+    }
     void material(const Material& m) {
         number("density", m.density);
         number("youngs_modulus", m.youngs_modulus);
@@ -78,6 +85,35 @@ private:
     std::string m_out;
 };
 
+/// [particles]' size distribution and material mixture: nothing for "mono" of [material], so a
+/// case without them prints as before.
+void writeBedComposition(TomlWriter& w, const ParticlesConfig& p) {
+    const SizeDistribution& d = p.size;
+    switch (d.kind) {
+    case SizeDistributionKind::Mono:
+        break;
+    case SizeDistributionKind::Discrete:
+        w.string("size_distribution", "discrete");
+        w.array("radii", d.radii);
+        w.array("radius_fractions", d.fractions);
+        w.string("fractions_by", d.fractions_by == FractionBasis::Volume ? "volume" : "number");
+        break;
+    case SizeDistributionKind::Normal:
+    case SizeDistributionKind::LogNormal:
+        w.string("size_distribution",
+                 d.kind == SizeDistributionKind::Normal ? "normal" : "lognormal");
+        w.number("mean_radius", d.mean_radius);
+        w.number("radius_std", d.radius_std);
+        w.number("min_radius", d.min_radius);
+        w.number("max_radius", d.max_radius);
+        break;
+    }
+    if (!p.mixture.names.empty()) {
+        w.strings("materials", p.mixture.names);
+        w.array("material_fractions", p.mixture.fractions);
+    }
+}
+
 } // namespace
 
 std::string toToml(const CaseConfig& c) {
@@ -87,6 +123,10 @@ std::string toToml(const CaseConfig& c) {
     if (c.wall_material) {
         w.section("wall_material");
         w.material(*c.wall_material);
+    }
+    for (const NamedMaterial& named : c.materials) {
+        w.section(fmt::format("materials.{}", named.name));
+        w.material(named.material);
     }
     for (std::size_t k = 0; k < kContainerWalls.size(); ++k) {
         const WallConfig& wall = c.walls[k];
@@ -118,7 +158,10 @@ std::string toToml(const CaseConfig& c) {
         w.string("file", c.particles.file->string());
     } else {
         w.integer("count", static_cast<long long>(c.particles.count));
-        w.number("radius", c.particles.radius);
+        if (c.particles.size.kind == SizeDistributionKind::Mono) {
+            w.number("radius", c.particles.radius);
+        }
+        writeBedComposition(w, c.particles);
         w.number("insertion_solid_fraction", c.particles.insertion_solid_fraction);
         w.number("initial_speed", c.particles.initial_speed);
     }

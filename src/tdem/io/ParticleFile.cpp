@@ -19,7 +19,23 @@ namespace tdem {
 namespace {
 
 /// What a column of a particle file means.
-enum class Field { Id, X, Y, Z, Radius, Diameter, Vx, Vy, Vz, Wx, Wy, Wz, Temperature, Ignored };
+enum class Field {
+    Id,
+    X,
+    Y,
+    Z,
+    Radius,
+    Diameter,
+    Vx,
+    Vy,
+    Vz,
+    Wx,
+    Wy,
+    Wz,
+    Temperature,
+    Material,
+    Ignored
+};
 
 struct Line {
     std::string_view text;
@@ -69,10 +85,19 @@ struct Layout {
 
 std::optional<Field> csvField(std::string_view name) {
     static const std::unordered_map<std::string_view, Field> fields{
-        {"id", Field::Id}, {"x", Field::X},           {"y", Field::Y},
-        {"z", Field::Z},   {"radius", Field::Radius}, {"vx", Field::Vx},
-        {"vy", Field::Vy}, {"vz", Field::Vz},         {"wx", Field::Wx},
-        {"wy", Field::Wy}, {"wz", Field::Wz},         {"temperature", Field::Temperature}};
+        {"id", Field::Id},
+        {"x", Field::X},
+        {"y", Field::Y},
+        {"z", Field::Z},
+        {"radius", Field::Radius},
+        {"vx", Field::Vx},
+        {"vy", Field::Vy},
+        {"vz", Field::Vz},
+        {"wx", Field::Wx},
+        {"wy", Field::Wy},
+        {"wz", Field::Wz},
+        {"temperature", Field::Temperature},
+        {"material", Field::Material}};
     const auto it = fields.find(name);
     return it == fields.end() ? std::nullopt : std::optional(it->second);
 }
@@ -154,7 +179,7 @@ Layout makeLayout(const std::vector<std::string_view>& names, ParticleFileFormat
     if (!unknown.empty()) {
         const bool semicolons = names.size() == 1 && names[0].find(';') != std::string_view::npos;
         fail(fmt::format("unknown column(s) {}; a CSV bed has x, y, z, radius and optionally id, "
-                         "vx, vy, vz, wx, wy, wz, temperature{}{}",
+                         "vx, vy, vz, wx, wy, wz, temperature, material{}{}",
                          fmt::join(unknown, ", "),
                          semicolons ? " (fields are separated by commas, not semicolons)" : "",
                          kNotAnotherFormat));
@@ -183,14 +208,16 @@ Layout makeLayout(const std::vector<std::string_view>& names, ParticleFileFormat
               csv ? "angular velocity (wx, wy, wz)" : "angular velocity (omegax, omegay, omegaz)");
     out.has_temperature = layout.has(Field::Temperature);
     out.has_id = layout.has(Field::Id);
+    out.has_material = layout.has(Field::Material);
     return layout;
 }
 
 /// Turns rows into particles, checking every field.
 class RowReader {
 public:
-    RowReader(const Layout& layout, const std::string& source, ParticleFileContents& out)
-        : m_layout(layout), m_source(source), m_out(out) {}
+    RowReader(const Layout& layout, const std::string& source, ParticleFileContents& out,
+              std::span<const std::string> material_names)
+        : m_layout(layout), m_source(source), m_out(out), m_material_names(material_names) {}
 
     void add(const Line& line, const std::vector<std::string_view>& fields) {
         if (fields.size() != m_layout.fields.size()) {
@@ -200,6 +227,7 @@ public:
         }
         double values[static_cast<int>(Field::Ignored)] = {};
         std::uint32_t id = static_cast<std::uint32_t>(m_out.particles.size());
+        std::uint16_t material = 0;
         for (std::size_t c = 0; c < fields.size(); ++c) {
             const Field f = m_layout.fields[c];
             if (f == Field::Ignored) {
@@ -216,6 +244,10 @@ public:
                                      fields[c]));
                 }
                 id = static_cast<std::uint32_t>(*value);
+                continue;
+            }
+            if (f == Field::Material) {
+                material = materialOf(fields[c], fail);
                 continue;
             }
             const std::optional<double> value = parseDouble(fields[c]);
@@ -250,7 +282,7 @@ public:
             m_layout.has(Field::Radius) ? v(Field::Radius) : 0.5 * v(Field::Diameter);
         Particles& p = m_out.particles;
         const std::size_t k =
-            p.add({v(Field::X), v(Field::Y), v(Field::Z)}, radius, 0, v(Field::Temperature));
+            p.add({v(Field::X), v(Field::Y), v(Field::Z)}, radius, material, v(Field::Temperature));
         p.id[k] = id;
         p.velocity[k] = {v(Field::Vx), v(Field::Vy), v(Field::Vz)};
         p.angular_velocity[k] = {v(Field::Wx), v(Field::Wy), v(Field::Wz)};
@@ -261,9 +293,34 @@ public:
     void finish() const { checkParticleBed(m_out.particles, m_lines, m_source); }
 
 private:
+    /// A `material` field: a sphere-material index or a name of `m_material_names`.
+    template <class Fail>
+    std::uint16_t materialOf(std::string_view field, const Fail& fail) const {
+        const std::size_t known = m_material_names.size();
+        const std::string valid = known == 0
+                                      ? std::string("this bed is read without a case: indices only")
+                                      : fmt::format("the case's materials: {} (index 0 to {})",
+                                                    fmt::join(m_material_names, ", "), known - 1);
+        if (const std::optional<long long> index = parseInteger(field)) {
+            const long long most = known == 0 ? 65535 : static_cast<long long>(known) - 1;
+            if (*index < 0 || *index > most) {
+                fail(fmt::format("material index {} is not defined; {}", *index, valid));
+            }
+            return static_cast<std::uint16_t>(*index);
+        }
+        const auto found = std::find(m_material_names.begin(), m_material_names.end(), field);
+        if (found == m_material_names.end()) {
+            fail(fmt::format("unknown material '{}'; {}. Define it in [materials.{}] of the case, "
+                             "or write its index",
+                             field, valid, field));
+        }
+        return static_cast<std::uint16_t>(found - m_material_names.begin());
+    }
+
     const Layout& m_layout;
     const std::string& m_source;
     ParticleFileContents& m_out;
+    std::span<const std::string> m_material_names;
     std::unordered_map<std::uint32_t, int> m_id_lines;
     std::vector<int> m_lines; ///< the line of each particle
 };
@@ -274,7 +331,8 @@ private:
 
 /// CSV (header line, comma-separated) or Yade text (fixed columns x y z r, blank-separated).
 ParticleFileContents parseColumns(const std::vector<Line>& lines, const std::string& source,
-                                  ParticleFileFormat format) {
+                                  ParticleFileFormat format,
+                                  std::span<const std::string> material_names) {
     ParticleFileContents out;
     out.format = format;
     const bool csv = format == ParticleFileFormat::Csv;
@@ -293,7 +351,7 @@ ParticleFileContents parseColumns(const std::vector<Line>& lines, const std::str
     const Layout layout =
         csv ? makeLayout(splitFields(lines[k].text, true), format, source, lines[k].number, out)
             : makeLayout(yade_columns, ParticleFileFormat::Csv, source, lines[k].number, out);
-    RowReader reader(layout, source, out);
+    RowReader reader(layout, source, out, material_names);
     for (k += csv ? 1 : 0; k < lines.size(); ++k) {
         if (!skippable(lines[k].text)) {
             reader.add(lines[k], splitFields(lines[k].text, csv));
@@ -401,7 +459,7 @@ ParticleFileContents parseDump(const std::vector<Line>& lines, const std::string
             if (*count == 0) {
                 noParticles(source, count_line);
             }
-            RowReader reader(layout, source, out);
+            RowReader reader(layout, source, out, {});
             for (; k < lines.size(); ++k) {
                 if (!isBlank(lines[k].text)) {
                     reader.add(lines[k], splitFields(lines[k].text, false));
@@ -501,7 +559,8 @@ ParticleFileFormat detectParticleFileFormat(std::string_view text) {
     return ParticleFileFormat::Csv;
 }
 
-ParticleFileContents parseParticleText(std::string_view text, const std::string& source_name) {
+ParticleFileContents parseParticleText(std::string_view text, const std::string& source_name,
+                                       std::span<const std::string> material_names) {
     text = withoutByteOrderMark(text);
     if (detectParticleFileFormat(text) == ParticleFileFormat::LammpsData) {
         return parseLammpsData(text, source_name);
@@ -522,12 +581,13 @@ ParticleFileContents parseParticleText(std::string_view text, const std::string&
                                     "x_y_z_r (#format x_y_z_r)",
                                     trimBlanks(first->text)));
         }
-        return parseColumns(lines, source_name, ParticleFileFormat::YadeText);
+        return parseColumns(lines, source_name, ParticleFileFormat::YadeText, material_names);
     }
-    return parseColumns(lines, source_name, ParticleFileFormat::Csv);
+    return parseColumns(lines, source_name, ParticleFileFormat::Csv, material_names);
 }
 
-ParticleFileContents readParticleFile(const std::filesystem::path& file) {
+ParticleFileContents readParticleFile(const std::filesystem::path& file,
+                                      std::span<const std::string> material_names) {
     std::error_code ignored;
     if (std::filesystem::is_directory(file, ignored)) {
         throw Error(ErrorContext{file.string(), 0, ""}, "is a folder, not a particle file");
@@ -541,12 +601,19 @@ ParticleFileContents readParticleFile(const std::filesystem::path& file) {
     if (in.bad()) {
         throw Error(ErrorContext{file.string(), 0, ""}, "cannot read the particle file");
     }
-    return parseParticleText(text.view(), file.string());
+    return parseParticleText(text.view(), file.string(), material_names);
 }
 
 std::string particlesToCsv(const Particles& p) {
     fmt::memory_buffer out;
-    fmt::format_to(std::back_inserter(out), "id,x,y,z,radius,vx,vy,vz,wx,wy,wz,temperature\n");
+    // The material column only for a bed of several materials (or of another than the first), so
+    // a bed of one material is written as before.
+    bool materials = false;
+    for (std::size_t i = 0; i < p.localCount(); ++i) {
+        materials = materials || p.material[i] != 0;
+    }
+    fmt::format_to(std::back_inserter(out), "id,x,y,z,radius,vx,vy,vz,wx,wy,wz,temperature{}\n",
+                   materials ? ",material" : "");
     for (std::size_t i = 0; i < p.localCount(); ++i) {
         fmt::format_to(std::back_inserter(out), "{}", p.id[i]);
         appendNumber(out, p.position[i].x, ',');
@@ -559,6 +626,9 @@ std::string particlesToCsv(const Particles& p) {
             appendNumber(out, v->z, ',');
         }
         appendNumber(out, p.temperature[i], ',');
+        if (materials) {
+            fmt::format_to(std::back_inserter(out), ",{}", p.material[i]);
+        }
         out.push_back('\n');
     }
     return fmt::to_string(out);

@@ -5,7 +5,8 @@
 // 17 significant digits, so a bed read back is bit-identical (its contacts survive).
 //
 // CSV: a header line naming the columns, any order, comma-separated; `x,y,z,radius` required;
-// optional `id`, `vx,vy,vz` (all three), `wx,wy,wz` (all three), `temperature`. Lines starting with
+// optional `id`, `vx,vy,vz` (all three), `wx,wy,wz` (all three), `temperature`, `material` (a
+// sphere-material index or name, see readParticleFile). Lines starting with
 // '#' and blank lines are skipped, as is a UTF-8 byte-order mark. Any other column is an error
 // naming it.
 //
@@ -24,13 +25,14 @@
 // is a dump, with the word "#format" a Yade text file; a file with a header line `<N> atoms` after
 // its title and before its first section a data file; anything else CSV (a CSV header that names
 // no CSV columns gets an error naming the other formats and what each starts with). Particles
-// keep the file's row order; each gets material 0.
+// keep the file's row order; each gets material 0 unless a CSV file's `material` column says.
 
 #include "tdem/core/Particles.hpp"
 #include "tdem/core/Vec3.hpp"
 
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -55,6 +57,7 @@ struct ParticleFileContents {
     bool has_velocity = false;                ///< vx vy vz were given
     bool has_angular_velocity = false;        ///< wx wy wz (omegax ...) were given
     bool has_temperature = false;             ///< temperature was given
+    bool has_material = false;                ///< a CSV `material` column was given
     std::optional<long long> timestep;        ///< dump: the snapshot's ITEM: TIMESTEP
     std::optional<Box> box;                   ///< dump: ITEM: BOX BOUNDS; data file: xlo xhi ...
     std::vector<std::string> ignored_columns; ///< dump or data file columns tdem does not use
@@ -66,11 +69,15 @@ struct ParticleFileContents {
 /// set), duplicate ids, a declared atom count that does not match the rows, a truncated file, no
 /// particles at all, two spheres overlapping by more than the run's health check allows (25% of the
 /// smaller radius, HealthLimits::max_relative_overlap; e.g. one sphere listed twice), or a bed
-/// whose extent overflows a double.
-ParticleFileContents readParticleFile(const std::filesystem::path& file);
+/// whose extent overflows a double, or a `material` that is neither an index below
+/// `material_names.size()` nor one of the names (the case's sphereMaterialNames(); empty: any
+/// index up to 65535, no names).
+ParticleFileContents readParticleFile(const std::filesystem::path& file,
+                                      std::span<const std::string> material_names = {});
 
 /// As readParticleFile, from text; `source_name` names it in errors.
-ParticleFileContents parseParticleText(std::string_view text, const std::string& source_name);
+ParticleFileContents parseParticleText(std::string_view text, const std::string& source_name,
+                                       std::span<const std::string> material_names = {});
 
 /// The checks every reader makes on a bed once all its rows are in: its extent fits a double, and
 /// no two spheres overlap by more than the run's health check allows. `lines[i]` is the line of
@@ -81,7 +88,8 @@ void checkParticleBed(const Particles& particles, const std::vector<int>& lines,
 /// The format parseParticleText reads `text` as (see the detection rule above).
 ParticleFileFormat detectParticleFileFormat(std::string_view text);
 
-/// The local particles as CSV: `id,x,y,z,radius,vx,vy,vz,wx,wy,wz,temperature`, 17 digits.
+/// The local particles as CSV: `id,x,y,z,radius,vx,vy,vz,wx,wy,wz,temperature`, 17 digits, and a
+/// `material` column (the index) when any particle's material is not 0.
 std::string particlesToCsv(const Particles& particles);
 
 /// The local particles as one LAMMPS `dump custom` snapshot with columns

@@ -2,6 +2,7 @@
 
 #include "tdem/core/Error.hpp"
 #include "tdem/io/ParticleFile.hpp"
+#include "tdem/workflow/BedComposition.hpp"
 #include "tdem/workflow/Insertion.hpp"
 
 #include <algorithm>
@@ -12,29 +13,29 @@ namespace tdem {
 
 Bed makeBed(const CaseConfig& config) {
     Bed bed;
-    // Material 0: the particles; 1 + w: container wall w of kContainerWalls, each its own so a
-    // case can give one wall another friction. Walls of equal materials mix to the same constants,
-    // bit for bit, as when all shared one.
-    bed.materials = {config.material};
-    for (std::size_t w = 0; w < kContainerWalls.size(); ++w) {
-        bed.materials.push_back(wallMaterial(config, w));
-    }
+    // The spheres' materials first ([material], then [materials.<name>]), then container wall w
+    // of kContainerWalls, each its own so a case can give one wall another friction. Walls of
+    // equal materials mix to the same constants, bit for bit, as when all shared one.
+    bed.materials = caseMaterials(config);
+    const std::vector<std::string> names = sphereMaterialNames(config);
     const ContainerConfig& container = config.container;
     if (config.particles.file) {
-        bed.particles = readParticleFile(*config.particles.file).particles;
+        bed.particles = readParticleFile(*config.particles.file, names).particles;
     } else {
         const ParticlesConfig& p = config.particles;
-        const double height =
-            insertionHeight(p.count, p.radius, container.radius, p.insertion_solid_fraction);
-        insertRandomSpheres(bed.particles, p.count, p.radius, {container.radius, 0.0, height},
-                            p.seed, 0, config.heat ? config.heat->initial_temperature : 0.0);
+        const double height = insertionHeight(p, container.radius);
+        const BedComposition composition = drawBedComposition(p, names);
+        insertRandomSpheres(bed.particles, composition.radii, composition.materials,
+                            {container.radius, 0.0, height}, p.seed,
+                            config.heat ? config.heat->initial_temperature : 0.0);
     }
     if (container.type == ContainerType::Cylinder) {
         bed.walls =
-            cylinderContainer(container.radius, container.plate_z.value_or(container.height), 1);
+            cylinderContainer(container.radius, container.plate_z.value_or(container.height),
+                              wallMaterialIndex(config, 0));
         for (std::size_t w = 0; w < kContainerWalls.size(); ++w) {
             if (const auto index = bed.walls.find(kContainerWalls[w])) {
-                bed.walls.walls[*index].material = static_cast<std::uint16_t>(1 + w);
+                bed.walls.walls[*index].material = wallMaterialIndex(config, w);
             }
         }
     }
@@ -42,11 +43,14 @@ Bed makeBed(const CaseConfig& config) {
 }
 
 DemSolver makeSolver(const CaseConfig& config, Bed& bed) {
-    const auto [min_r, max_r] =
-        std::minmax_element(bed.particles.radius.begin(), bed.particles.radius.end());
+    const auto max_r = std::max_element(bed.particles.radius.begin(), bed.particles.radius.end());
     DemSettings settings;
     settings.gravity = config.simulation.gravity;
-    settings.dt = mechanicalTimeStep(config.simulation, config.material, *min_r);
+    // The smallest Rayleigh time of the bed's spheres, each of its own material: for one material
+    // that of the smallest sphere, as mechanicalTimeStep() gives it.
+    settings.dt = config.simulation.dt
+                      ? *config.simulation.dt
+                      : config.simulation.dt_fraction * rayleighTime(bed.particles, bed.materials);
     settings.skin = neighborSkin(config.simulation, *max_r);
     // A chosen skin is kept; the default grows up to a radius while spheres fall fast.
     settings.max_skin = config.simulation.neighbor_skin ? settings.skin : *max_r;

@@ -12,8 +12,8 @@
 
 namespace tdem {
 
-/// Everything a run holds: the bed, its container, materials (0: particles, 1, 2, 3: the walls
-/// bottom, side and plate).
+/// Everything a run holds: the bed, its container, materials (caseMaterials(): the spheres'
+/// materials, then the walls bottom, side and plate; with [material] alone 0 and 1, 2, 3).
 struct Bed {
     Particles particles;
     Walls walls;

@@ -40,7 +40,8 @@ std::string describeDecomposition(const CaseConfig& config, int ranks,
     auto line = [&](std::string_view name, const std::string& value) {
         text += fmt::format("{:<34} {}\n", fmt::format("{}:", name), value);
     };
-    double max_radius = config.particles.radius;
+    const SizeMoments sizes = particleSizes(config.particles);
+    double max_radius = sizes.largest;
     std::size_t count = config.particles.count;
     Vec3 low;
     Vec3 high;
@@ -59,12 +60,11 @@ std::string describeDecomposition(const CaseConfig& config, int ranks,
     }
     if (config.container.type == ContainerType::Cylinder) {
         const double rc = config.container.radius;
-        const double volume = static_cast<double>(count) * sphereVolume(config.particles.radius);
+        const double volume = static_cast<double>(count) * sizes.mean_volume;
         const double height = volume / (0.60 * std::numbers::pi * rc * rc);
         line("grid for the settled bed", gridLine({2 * rc, 2 * rc, height}, ranks, forced, reach));
         if (!config.particles.file) {
-            const double insertion = insertionHeight(count, config.particles.radius, rc,
-                                                     config.particles.insertion_solid_fraction);
+            const double insertion = insertionHeight(config.particles, rc);
             line("grid for the insertion region",
                  gridLine({2 * rc, 2 * rc, insertion}, ranks, forced, reach));
         }

@@ -259,6 +259,17 @@ void runTransient(const TransientInputs& in, Particles& bed, const std::filesyst
     summary["source_heat_in"] = balance.source_heat_in;
 }
 
+/// The material most of the bed's spheres have (the first of equals): the affine estimate is for
+/// beds of one material, and a mixed bed is compared as if all had this one.
+const Material& commonMaterial(const Particles& bed, std::span<const Material> materials) {
+    std::vector<std::size_t> counts(materials.size(), 0);
+    for (std::size_t i = 0; i < bed.localCount(); ++i) {
+        ++counts[bed.material[i]];
+    }
+    return materials[static_cast<std::size_t>(std::max_element(counts.begin(), counts.end()) -
+                                              counts.begin())];
+}
+
 /// The bed's kappa_eff against its affine estimate (analysis/AffineConductivity.hpp) from the bulk
 /// solid fraction and coordination (2R from every wall) and the plate's pressure; nothing when the
 /// bulk is empty or the plate presses on nothing.
@@ -290,7 +301,8 @@ void compareWithAffine(const CaseConfig& config, const Particles& bed,
     const HeatConfig& heat = *config.heat;
     const AffineEstimate affine = affineConductivity(
         phi, coordination, pressure, radius_sum / static_cast<double>(bed.localCount()),
-        materials.front(), heat.law, contactRadiusModelFor(heat.law, heat.contact_radius));
+        commonMaterial(bed, materials), heat.law,
+        contactRadiusModelFor(heat.law, heat.contact_radius));
     summary["affine_mean_force"] = affine.mean_force;
     summary["kappa_affine"] = affine.kappa;
     summary["kappa_affine_ratio"] = summary.number("kappa_eff") / affine.kappa;
@@ -349,13 +361,15 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
     const auto start = std::chrono::steady_clock::now();
     const HeatConfig& heat = *config.heat;
     std::filesystem::create_directories(dir);
-    const std::vector<Material> materials{config.material,
-                                          config.wall_material.value_or(config.material)};
+    // The spheres' materials, then one for every wall: heat needs only the walls' conductivity.
+    std::vector<Material> materials = sphereMaterials(config);
+    const auto wall_index = static_cast<std::uint16_t>(materials.size());
+    materials.push_back(config.wall_material.value_or(config.material));
     bed.setDerived(materials);
     std::fill(bed.temperature.begin(), bed.temperature.end(), heat.initial_temperature);
     std::fill(bed.heat_source.begin(), bed.heat_source.end(), heat.particle_heat_source);
 
-    const Walls walls = cylinderContainer(config.container.radius, plate_z, 1);
+    const Walls walls = cylinderContainer(config.container.radius, plate_z, wall_index);
     HeatSettings settings = heatSettings(heat);
     if (config.gas) {
         settings.conductance.gas = config.gas->properties;

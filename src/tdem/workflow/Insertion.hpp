@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 
 namespace tdem {
 
@@ -22,5 +23,12 @@ struct InsertionRegion {
 void insertRandomSpheres(Particles& particles, std::size_t count, double radius,
                          const InsertionRegion& region, std::uint64_t seed,
                          std::uint16_t material = 0, double temperature = 0.0);
+
+/// As above, one sphere per entry of `radii` [m] with the material of the same entry of
+/// `materials`, placed in that order (largest first fills a polydisperse region best), each kept
+/// off the cylinder by its own radius. With equal radii it draws exactly as the overload above.
+void insertRandomSpheres(Particles& particles, std::span<const double> radii,
+                         std::span<const std::uint16_t> materials, const InsertionRegion& region,
+                         std::uint64_t seed, double temperature = 0.0);
 
 } // namespace tdem

@@ -13,7 +13,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <fmt/core.h>
+#include <fmt/format.h>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <omp.h>
@@ -137,6 +138,72 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
     }
 }
 
+namespace {
+
+/// The smallest Rayleigh time of a random bed: its smallest radius in the slowest-waved of the
+/// materials it is made of.
+double smallestRayleighTime(const CaseConfig& config, double smallest_radius) {
+    const std::vector<Material> spheres = sphereMaterials(config);
+    const std::vector<std::string> names = sphereMaterialNames(config);
+    if (config.particles.mixture.names.empty()) {
+        return rayleighTime(spheres.front(), smallest_radius);
+    }
+    double t = std::numeric_limits<double>::infinity();
+    for (const std::string& name : config.particles.mixture.names) {
+        const auto k =
+            static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+        t = std::min(t, rayleighTime(spheres.at(k), smallest_radius));
+    }
+    return t;
+}
+
+/// `tdem check`'s lines on a random bed's size distribution and materials; none for one size of
+/// [material].
+std::string describeBedComposition(const CaseConfig& config, const SizeMoments& sizes) {
+    const ParticlesConfig& p = config.particles;
+    const SizeDistribution& d = p.size;
+    std::string text;
+    auto line = [&](std::string_view name, const std::string& value) {
+        text += fmt::format("{:<34} {}\n", fmt::format("{}:", name), value);
+    };
+    if (d.kind == SizeDistributionKind::Discrete) {
+        const std::vector<double> by_number = numberFractions(d);
+        std::vector<std::string> parts;
+        for (std::size_t k = 0; k < d.radii.size(); ++k) {
+            parts.push_back(
+                fmt::format("R = {:.4g} m: {:.4g} % by {}, {:.4g} % by number", d.radii[k],
+                            100.0 * d.fractions[k],
+                            d.fractions_by == FractionBasis::Volume ? "volume" : "number",
+                            100.0 * by_number[k]));
+        }
+        line("size distribution", fmt::format("discrete; {}", fmt::join(parts, "; ")));
+    } else if (d.kind != SizeDistributionKind::Mono) {
+        line("size distribution",
+             fmt::format("{} by number, mean {:.4g} m, standard deviation {:.4g} m, truncated "
+                         "to [{:.4g}, {:.4g}] m (keeps {:.4g} % of the draws)",
+                         d.kind == SizeDistributionKind::Normal ? "normal" : "log-normal",
+                         d.mean_radius, d.radius_std, d.min_radius, d.max_radius,
+                         100.0 * sizes.acceptance));
+    }
+    if (d.kind != SizeDistributionKind::Mono) {
+        line("expected mean radius",
+             fmt::format("{:.6g} m by number (mean sphere volume {:.4g} m^3, radii {:.4g} to "
+                         "{:.4g} m)",
+                         sizes.mean_radius, sizes.mean_volume, sizes.smallest, sizes.largest));
+    }
+    if (!p.mixture.names.empty()) {
+        std::vector<std::string> parts;
+        for (std::size_t k = 0; k < p.mixture.names.size(); ++k) {
+            parts.push_back(
+                fmt::format("{} {:.4g} %", p.mixture.names[k], 100.0 * p.mixture.fractions[k]));
+        }
+        line("sphere materials (by number)", fmt::format("{}", fmt::join(parts, ", ")));
+    }
+    return text;
+}
+
+} // namespace
+
 std::string describeCase(const CaseConfig& config) {
     const Material& m = config.material;
     std::string text;
@@ -144,29 +211,35 @@ std::string describeCase(const CaseConfig& config) {
         text += fmt::format("{:<34} {}\n", fmt::format("{}:", name), value);
     };
     line("case", config.source.string());
-    double radius = config.particles.radius;
+    const SizeMoments sizes = particleSizes(config.particles);
+    double radius = sizes.smallest;
     std::size_t count = config.particles.count;
+    double t_r = 0.0;
     if (config.particles.file) {
-        const Particles p = readParticleFile(*config.particles.file).particles;
+        const Particles p =
+            readParticleFile(*config.particles.file, sphereMaterialNames(config)).particles;
         count = p.size();
         radius = *std::min_element(p.radius.begin(), p.radius.end());
         line("particle file",
              fmt::format("{} ({} spheres)", config.particles.file->string(), count));
+        t_r = rayleighTime(p, sphereMaterials(config));
+    } else {
+        text += describeBedComposition(config, sizes);
+        t_r = smallestRayleighTime(config, sizes.smallest);
     }
-    const double t_r = rayleighTime(m, radius);
-    const double dt = mechanicalTimeStep(config.simulation, m, radius);
+    const double dt = config.simulation.dt.value_or(config.simulation.dt_fraction * t_r);
     line("Rayleigh time t_R", fmt::format("{:.4g} s (smallest sphere, R = {:.4g} m)", t_r, radius));
     line("mechanical dt", fmt::format("{:.4g} s = {:.3g} t_R{}", dt, dt / t_r,
                                       dt > 0.3 * t_r ? "  WARNING: above 0.3 t_R" : ""));
     if (config.container.type == ContainerType::Cylinder) {
         const double area = std::numbers::pi * config.container.radius * config.container.radius;
-        const double volume = static_cast<double>(count) * sphereVolume(radius);
+        const double volume = static_cast<double>(count) *
+                              (config.particles.file ? sphereVolume(radius) : sizes.mean_volume);
         line("expected bed height (phi = 0.60)", fmt::format("{:.4g} m", volume / (0.60 * area)));
         if (!config.particles.file) {
             line("insertion height",
                  fmt::format("{:.4g} m (container {:.4g} m)",
-                             insertionHeight(count, radius, config.container.radius,
-                                             config.particles.insertion_solid_fraction),
+                             insertionHeight(config.particles, config.container.radius),
                              config.container.height));
         }
     }
