@@ -214,6 +214,33 @@ const BadInput bad_inputs[] = {
      {{"case.toml", kBedCase}, {"bed.csv", "#format x_y_z_r_attrs\n0 0 0.001 0.001 1\n"}},
      kRun,
      {"bed.csv:1", "unsupported Yade text format", "x_y_z_r"}},
+    // Beds of several sizes and materials.
+    {"UnknownMaterialInBed",
+     {{"case.toml", kBedCase}, {"bed.csv", "x,y,z,radius,material\n0,0,0.001,0.001,steel\n"}},
+     kRun,
+     {"bed.csv:2", "'material'", "unknown material 'steel'", "the case's materials: default",
+      "[materials.steel]"}},
+    {"UnknownMaterialInMixture",
+     {{"case.toml", "[particles]\ncount = 10\nmaterials = [\"default\", \"steel\"]\n"
+                    "material_fractions = [0.5, 0.5]\n"}},
+     kRun,
+     {"case.toml:3", "'particles.materials'", "unknown material \"steel\"",
+      "Define it in a table [materials.steel]"}},
+    {"MaterialSharesNotSummingToOne",
+     {{"case.toml", "[materials.steel]\n[particles]\ncount = 10\n"
+                    "materials = [\"default\", \"steel\"]\nmaterial_fractions = [0.5, 0.6]\n"}},
+     kRun,
+     {"case.toml:5", "'particles.material_fractions'", "expected shares summing to 1"}},
+    {"NormalSizesWithoutBounds",
+     {{"case.toml", "[particles]\nsize_distribution = \"normal\"\nmean_radius = 0.002\n"
+                    "radius_std = 0.0002\n"}},
+     "check case.toml",
+     {"case.toml:1", "'particles.min_radius'", "needs 'min_radius' [m]"}},
+    {"DiscreteRadiusTooLargeForCylinder",
+     {{"case.toml", "[particles]\nsize_distribution = \"discrete\"\nradii = [0.001, 0.05]\n"
+                    "radius_fractions = [0.5, 0.5]\n"}},
+     kRun,
+     {"case.toml:3", "'particles.radii'", "does not fit in the cylinder"}},
     // Checkpoints, with --resume.
     {"TruncatedCheckpoint",
      {{"case.toml", kBedCase}, {"bed.csv", kGoodBed}},

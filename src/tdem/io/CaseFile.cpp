@@ -899,7 +899,7 @@ void readMixture(Section& s, MaterialMixture& mixture) {
     if (mixture.names.size() == 1 && !s.has("material_fractions")) {
         mixture.fractions = {1.0};
     }
-    s.check("material_fractions", mixture.names.size() == 1 || s.has("material_fractions"),
+    s.check("materials", mixture.names.size() == 1 || s.has("material_fractions"),
             "several 'materials' need 'material_fractions': each one's share of the spheres");
     checkShares(s, "material_fractions", mixture.fractions, mixture.names.size(), "materials");
 }
