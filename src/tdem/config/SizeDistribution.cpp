@@ -14,17 +14,6 @@ double standardNormalCdf(double x) noexcept {
     return 0.5 * std::erfc(-x / std::numbers::sqrt2);
 }
 
-/// The (unnormalised) density of a normal or log-normal radius at r.
-double density(const SizeDistribution& size, double r) noexcept {
-    if (size.kind == SizeDistributionKind::Normal) {
-        const double z = (r - size.mean_radius) / size.radius_std;
-        return std::exp(-0.5 * z * z);
-    }
-    const LogNormalParameters p = logNormalParameters(size.mean_radius, size.radius_std);
-    const double z = (std::log(r) - p.mu) / p.sigma;
-    return std::exp(-0.5 * z * z) / r;
-}
-
 /// The share of the untruncated distribution inside the bounds.
 double acceptance(const SizeDistribution& size) noexcept {
     if (size.kind == SizeDistributionKind::Normal) {
@@ -36,18 +25,28 @@ double acceptance(const SizeDistribution& size) noexcept {
            standardNormalCdf((std::log(size.min_radius) - p.mu) / p.sigma);
 }
 
-/// E[R] and E[R^3] of the truncated density by Simpson's rule.
+/// E[R] and E[R^3] of the truncated density by Simpson's rule, in the variable the density is a
+/// Gaussian of (R for the normal, ln R for the log-normal), over the bounds cut to 12 standard
+/// deviations about the centre: a narrow distribution between wide bounds is still resolved.
 SizeMoments continuousMoments(const SizeDistribution& size) {
+    const bool normal = size.kind == SizeDistributionKind::Normal;
+    const LogNormalParameters ln = logNormalParameters(size.mean_radius, size.radius_std);
+    const double centre = normal ? size.mean_radius : ln.mu;
+    const double spread = normal ? size.radius_std : ln.sigma;
+    const auto variable = [&](double r) { return normal ? r : std::log(r); };
+    const double lo = std::max(variable(size.min_radius), centre - 12.0 * spread);
+    const double hi = std::min(variable(size.max_radius), centre + 12.0 * spread);
     constexpr int intervals = 4096;
-    const double a = size.min_radius;
-    const double h = (size.max_radius - a) / intervals;
+    const double h = (hi - lo) / intervals;
     double weight = 0.0;
     double first = 0.0;
     double third = 0.0;
     for (int k = 0; k <= intervals; ++k) {
-        const double r = a + h * k;
+        const double x = lo + h * k;
+        const double z = (x - centre) / spread;
         const double w =
-            (k == 0 || k == intervals ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0)) * density(size, r);
+            (k == 0 || k == intervals ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0)) * std::exp(-0.5 * z * z);
+        const double r = normal ? x : std::exp(x);
         weight += w;
         first += w * r;
         third += w * r * r * r;

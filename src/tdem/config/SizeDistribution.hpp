@@ -49,7 +49,8 @@ struct SizeMoments {
 
 /// The moments of `size`; `mono_radius` [m] is the radius of a "mono" distribution. Discrete:
 /// exact sums; normal and log-normal: the truncated densities integrated by Simpson's rule on
-/// 4096 intervals (relative error below 1e-12 for a density that is smooth on the bounds).
+/// 4096 intervals of R (normal) or ln R (log-normal) within 12 standard deviations of the centre
+/// (relative error below 1e-10).
 SizeMoments sizeMoments(const SizeDistribution& size, double mono_radius);
 
 /// Discrete: the share of the spheres of each radius [-] (the shares by number, from volume

@@ -67,6 +67,23 @@ TEST(BedComposition, TruncatedNormalMeanMatchesTheClosedForm) {
     EXPECT_EQ(m.largest, d.max_radius);
 }
 
+TEST(BedComposition, NarrowDistributionBetweenWideBoundsIsResolved) {
+    // A standard deviation far below the bounds' span: the integration keeps to 12 of them.
+    for (const SizeDistributionKind kind :
+         {SizeDistributionKind::Normal, SizeDistributionKind::LogNormal}) {
+        SizeDistribution d;
+        d.kind = kind;
+        d.mean_radius = 0.002;
+        d.radius_std = 1e-8;
+        d.min_radius = 0.0001;
+        d.max_radius = 0.01;
+        const SizeMoments m = sizeMoments(d, 0.0);
+        EXPECT_NEAR(m.mean_radius, 0.002, 1e-12);
+        EXPECT_NEAR(m.mean_volume, 4.0 / 3.0 * std::numbers::pi * 8e-9, 1e-8 * m.mean_volume);
+        EXPECT_NEAR(m.acceptance, 1.0, 1e-15);
+    }
+}
+
 TEST(BedComposition, SplitCountGivesWholeNumbersByTheLargestRemainder) {
     EXPECT_EQ(splitCount(10, {0.25, 0.25, 0.5}), (std::vector<std::size_t>{3, 2, 5}));
     EXPECT_EQ(splitCount(7, {1.0 / 3, 1.0 / 3, 1.0 / 3}), (std::vector<std::size_t>{3, 2, 2}));
