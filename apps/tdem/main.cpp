@@ -17,6 +17,32 @@
 #include <optional>
 #include <string>
 
+namespace {
+
+/// Seconds a failed rank waits for the others to fail too (MpiSession::everyRankFailed): they
+/// are at most a step apart (every step has a collective), far less than this on any machine.
+constexpr double kFailureWait_s = 10.0;
+
+/// Prints `message` once and gives the exit status `code`. Under MPI an error every rank found
+/// (input read by each, a decision taken on shared values, a failure BedView made every rank's)
+/// is printed by rank 0 and every rank exits with `code`; one this rank alone found ends every
+/// rank (MPI_Abort) after this rank printed it.
+int fail(const std::string& message, int code) {
+    const tdem::Communicator world;
+    if (world.size() == 1 || tdem::MpiSession::everyRankFailed(kFailureWait_s)) {
+        if (world.rank() == 0) {
+            fmt::print(stderr, "{}\n", message);
+        }
+        return code;
+    }
+    fmt::print(stderr, "{} (on rank {} of {} alone: ending every rank)\n", message, world.rank(),
+               world.size());
+    std::fflush(stderr);
+    tdem::MpiSession::abortAll(code);
+}
+
+} // namespace
+
 int main(int argc, char** argv) {
     // MPI only under mpirun: a plain tdem stays one plain process.
     const tdem::MpiSession mpi(argc, argv, true);
@@ -118,11 +144,11 @@ int main(int argc, char** argv) {
             }
             return 0;
         }
-        if (const tdem::Communicator world; world.size() > 1) {
-            // Every rank would run the whole case into the same folder.
+        if (const tdem::Communicator world; world.size() > 1 && !*run) {
+            // Every rank would run the whole study into the same folder.
             throw tdem::Error(fmt::format(
-                "{} ranks: only `tdem check` is distributed yet (issue 19); run, reproduce and "
-                "bench run on one rank: start tdem without mpirun, threads with -j",
+                "{} ranks: `tdem run CASE` and `tdem check` run under mpirun; `reproduce` and "
+                "the default case run on one rank: start tdem without mpirun, threads with -j",
                 world.size()));
         }
         // Only runs poll for a stop signal; `check` and `bench` keep the default (end at once).
@@ -135,18 +161,14 @@ int main(int argc, char** argv) {
         tdem::runCase(config, options);
         return 0;
     } catch (const tdem::StopRequested& e) {
-        fmt::print(stderr, "tdem: {}\n", e.what());
-        return 128 + e.signal(); // what a shell reports for a process ended by the signal
+        return fail(fmt::format("tdem: {}", e.what()), 128 + e.signal()); // as a shell reports it
     } catch (const tdem::Error& e) {
-        fmt::print(stderr, "tdem: error: {}\n", e.what());
-        return 1;
+        return fail(fmt::format("tdem: error: {}", e.what()), 1);
     } catch (const std::filesystem::filesystem_error& e) {
         // A folder the run cannot create or list, e.g. an output folder below a regular file:
         // the message names the operation, the reason and the path.
-        fmt::print(stderr, "tdem: error: {}\n", e.what());
-        return 1;
+        return fail(fmt::format("tdem: error: {}", e.what()), 1);
     } catch (const std::exception& e) {
-        fmt::print(stderr, "tdem: unexpected error: {}\n", e.what());
-        return 2;
+        return fail(fmt::format("tdem: unexpected error: {}", e.what()), 2);
     }
 }

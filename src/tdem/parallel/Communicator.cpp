@@ -3,6 +3,7 @@
 #include "tdem/core/Error.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -203,5 +204,35 @@ Bytes Communicator::broadcast(Bytes data) const {
 }
 
 #endif
+
+std::vector<Bytes> Communicator::allGatherBytes(std::span<const std::byte> mine) const {
+    if (m_size == 1) {
+        return {Bytes(mine.begin(), mine.end())};
+    }
+    // Rank 0 joins the parts behind their sizes, so one broadcast carries them all.
+    Bytes joined;
+    for (const Bytes& part : gatherToRoot(mine)) {
+        const std::uint64_t size = part.size();
+        const auto* size_bytes = reinterpret_cast<const std::byte*>(&size);
+        joined.insert(joined.end(), size_bytes, size_bytes + sizeof(size));
+        joined.insert(joined.end(), part.begin(), part.end());
+    }
+    joined = broadcast(std::move(joined));
+    std::vector<Bytes> parts;
+    for (std::size_t at = 0; at + sizeof(std::uint64_t) <= joined.size();) {
+        std::uint64_t size = 0;
+        std::memcpy(&size, joined.data() + at, sizeof(size));
+        at += sizeof(size);
+        parts.emplace_back(joined.begin() + static_cast<std::ptrdiff_t>(at),
+                           joined.begin() + static_cast<std::ptrdiff_t>(at + size));
+        at += size;
+    }
+    return parts;
+}
+
+bool Communicator::anyOf(bool mine) const {
+    const std::uint64_t value = mine ? 1 : 0;
+    return sumOf(std::span<const std::uint64_t>(&value, 1))[0] > 0;
+}
 
 } // namespace tdem

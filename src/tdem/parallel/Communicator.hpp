@@ -45,6 +45,10 @@ public:
     std::vector<Bytes> gatherToRoot(std::span<const std::byte> mine) const;
     /// Rank 0's `data` on every rank.
     Bytes broadcast(Bytes data) const;
+    /// Every rank's `mine`, by rank, on every rank (a gather to rank 0, then a broadcast).
+    std::vector<Bytes> allGatherBytes(std::span<const std::byte> mine) const;
+    /// Whether any rank passed true (an exact reduction: every rank gets the same answer).
+    bool anyOf(bool mine) const;
 
 private:
     int m_rank = 0;

@@ -41,6 +41,21 @@ Particles gatherById(const Particles& local, const Communicator& comm) {
     return gathered;
 }
 
+Particles allParticlesById(const Particles& local, const Communicator& comm) {
+    std::vector<std::uint32_t> all(local.localCount());
+    std::iota(all.begin(), all.end(), 0u);
+    Bytes bytes;
+    packParticles(local, all, bytes);
+    Particles gathered;
+    for (const Bytes& part : comm.allGatherBytes(bytes)) {
+        std::size_t at = 0;
+        unpackParticles(gathered, part, at);
+    }
+    gathered.setLocalCount(gathered.size());
+    sortById(gathered);
+    return gathered;
+}
+
 void sortById(Particles& particles) {
     std::vector<std::uint32_t> order(particles.size());
     std::iota(order.begin(), order.end(), 0u);

@@ -14,6 +14,10 @@ Particles ownedParticles(const Particles& whole, const DomainGrid& grid, int ran
 /// output of a distributed run in the form of a serial run's. Collective.
 Particles gatherById(const Particles& local, const Communicator& comm);
 
+/// gatherById() on every rank: the whole bed of a distributed run, in id order, every field kept
+/// (each rank's output and the serial copy of GatheredBed). Collective.
+Particles allParticlesById(const Particles& local, const Communicator& comm);
+
 /// Reorders `particles` (all local) by ascending id.
 void sortById(Particles& particles);
 

@@ -2,6 +2,7 @@
 
 #include "tdem/core/Error.hpp"
 #include "tdem/parallel/Distribute.hpp"
+#include "tdem/parallel/HistoryTable.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>
@@ -43,6 +44,26 @@ DistributedDem::DistributedDem(const Particles& whole, Walls walls, std::vector<
     m_exchange = std::make_unique<DomainExchange>(comm, std::move(chosen), largest, decomposition);
     m_solver = std::make_unique<DemSolver>(m_particles, m_walls, std::move(materials), settings);
     m_solver->attachExchange(m_exchange.get());
+}
+
+void DistributedDem::adopt(const DemSolver& whole) {
+    const Particles& from = whole.particles();
+    std::vector<std::uint32_t> index_of(from.localCount());
+    for (std::uint32_t k = 0; k < from.localCount(); ++k) {
+        index_of.at(from.id[k]) = k;
+    }
+    for (std::size_t i = 0; i < m_particles.localCount(); ++i) {
+        const std::uint32_t k = index_of.at(m_particles.id[i]);
+        m_particles.force[i] = from.force[k];
+        m_particles.torque[i] = from.torque[k];
+    }
+    m_walls = whole.walls();
+    HistoryTable histories;
+    histories.collect(from, whole.neighbors());
+    histories.seal();
+    NeighborList list = m_solver->neighbors();
+    histories.restore(m_particles, list);
+    m_solver->restoreState(whole.time(), whole.stepCount(), std::move(list));
 }
 
 } // namespace tdem

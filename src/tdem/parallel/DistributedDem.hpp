@@ -32,6 +32,12 @@ public:
     DistributedDem(const DistributedDem&) = delete;
     DistributedDem& operator=(const DistributedDem&) = delete;
 
+    /// Takes the state of `whole`, a serial solver over the same bed in the state this run was
+    /// constructed from (a checkpoint restored into it): its clock, walls, forces and torques
+    /// (by id) and contact histories (by id pair), so that the next step kicks with the saved
+    /// forces and springs, as a serial resume does. Collective only in that nothing is sent.
+    void adopt(const DemSolver& whole);
+
     DemSolver& solver() noexcept { return *m_solver; }
     const DemSolver& solver() const noexcept { return *m_solver; }
     /// This rank's particles: [0, localCount()) its own, then ghosts.

@@ -114,6 +114,19 @@ void HistoryTable::seal() {
     sortByKey(m_walls);
 }
 
+HistoryTable HistoryTable::gathered(const HistoryTable& mine, const Communicator& comm) {
+    Bytes bytes;
+    appendRecords(mine.m_pairs, bytes);
+    appendRecords(mine.m_walls, bytes);
+    HistoryTable all;
+    for (const Bytes& part : comm.allGatherBytes(bytes)) {
+        std::size_t at = 0;
+        all.unpack(part, at);
+    }
+    all.seal();
+    return all;
+}
+
 void HistoryTable::restore(const Particles& particles, NeighborList& list) const {
     const auto& id = particles.id;
     for (std::uint32_t i = 0; i + 1 < list.row_start.size(); ++i) {

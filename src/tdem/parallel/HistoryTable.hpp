@@ -45,6 +45,10 @@ public:
     /// Puts every entry's history back from the table (zero where it has none).
     void restore(const Particles& particles, NeighborList& list) const;
 
+    /// Every rank's table (collect()ed from its list) merged and sealed, on every rank: the
+    /// histories of the whole bed, keyed by ids. Collective.
+    static HistoryTable gathered(const HistoryTable& mine, const Communicator& comm);
+
     std::size_t pairCount() const noexcept { return m_pairs.size(); }
     std::span<const PairRecord> pairs() const noexcept { return m_pairs; }
 

@@ -18,6 +18,13 @@ public:
     /// Ends every rank at once (MPI_Abort) with `code`, after a rank printed why; exit(code) in
     /// a serial run.
     [[noreturn]] static void abortAll(int code);
+    /// After this rank caught an error: whether every rank reaches this call within `timeout_s`
+    /// (a barrier on a communicator of its own, so it cannot match a collective of the run).
+    /// True: the error was found by every rank alike (input read by each, a decision taken on
+    /// values every rank shares), so one rank may print it and all exit; false: this rank alone
+    /// failed, and the others wait in a collective that will never end (abortAll()). True in a
+    /// serial run.
+    static bool everyRankFailed(double timeout_s);
 
 private:
     bool m_started = false;

@@ -171,6 +171,11 @@ public:
     /// solver's use of it; conduction is not distributed yet and is refused.
     void attachExchange(StepExchange* exchange);
     const StepExchange* exchange() const noexcept { return m_exchange; }
+    /// The largest `value` over the ranks of a distributed run (exact: a maximum rounds
+    /// nothing); `value` in a serial run. Collective under MPI.
+    double maxOverRanks(double value) const {
+        return m_exchange != nullptr ? m_exchange->globalMax(value) : value;
+    }
 
     /// Called at the end of every step (e.g. coupled heat every n steps); empty: nothing.
     void setAfterStep(std::function<void()> hook) { m_after_step = std::move(hook); }

@@ -20,20 +20,25 @@ Checkpointer::Checkpointer(fs::path folder, std::string case_toml, const OutputC
                            const DemSolver& solver)
     : m_folder(std::move(folder)), m_case_toml(std::move(case_toml)),
       m_interval_s(output.checkpoint_interval), m_every_steps(output.checkpoint_steps),
-      m_solver(solver), m_last_time(Clock::now()), m_last_step(solver.stepCount()) {}
+      m_solver(&solver), m_last_time(Clock::now()), m_last_step(solver.stepCount()) {}
 
 std::optional<CheckpointHeader> Checkpointer::resume(DemSolver& solver) {
     std::size_t damaged = 0;
+    // Every rank of a distributed run reads the same files: one of them tells.
+    const bool tells = Communicator().rank() == 0;
     const auto file = newestValidCheckpoint(
-        m_folder, [&damaged](const fs::path& skipped, const std::string& why) {
+        m_folder, [&damaged, tells](const fs::path& skipped, const std::string& why) {
             ++damaged;
-            fmt::print(stderr, "tdem: skipping checkpoint {}: {}\n", skipped.string(), why);
+            if (tells)
+                fmt::print(stderr, "tdem: skipping checkpoint {}: {}\n", skipped.string(), why);
         });
     if (!file && damaged == 0) {
         // Killed before its first checkpoint (a requeued batch job): nothing to lose, so start
         // from the beginning, as GROMACS's -cpi does, rather than make the job script branch.
-        fmt::print(stderr, "tdem: --resume: no checkpoint in {} yet; starting from the beginning\n",
-                   m_folder.string());
+        if (tells)
+            fmt::print(stderr,
+                       "tdem: --resume: no checkpoint in {} yet; starting from the beginning\n",
+                       m_folder.string());
         return std::nullopt;
     }
     if (!file) {
@@ -50,11 +55,18 @@ std::optional<CheckpointHeader> Checkpointer::resume(DemSolver& solver) {
                                 file->string()));
     }
     CheckpointHeader header = restoreCheckpoint(*file, solver);
-    fmt::print(stderr, "tdem: resuming from {} (stage {} {}, step {}, t = {:.6g} s)\n",
-               file->string(), header.stage, stageFinished(header) ? "finished" : "unfinished",
-               solver.stepCount(), solver.time());
+    if (tells)
+        fmt::print(stderr, "tdem: resuming from {} (stage {} {}, step {}, t = {:.6g} s)\n",
+                   file->string(), header.stage, stageFinished(header) ? "finished" : "unfinished",
+                   solver.stepCount(), solver.time());
     m_last_step = solver.stepCount();
     return header;
+}
+
+void Checkpointer::runOn(const DemSolver& solver, BedView& view) {
+    m_solver = &solver;
+    m_view = &view;
+    m_last_step = solver.stepCount();
 }
 
 void Checkpointer::addContributor(Contributor contributor) {
@@ -64,23 +76,38 @@ void Checkpointer::addContributor(Contributor contributor) {
 bool Checkpointer::due() const {
     const double since = std::chrono::duration<double>(Clock::now() - m_last_time).count();
     return since >= m_interval_s ||
-           (m_every_steps > 0 && m_solver.stepCount() - m_last_step >= m_every_steps);
+           (m_every_steps > 0 && m_solver->stepCount() - m_last_step >= m_every_steps);
+}
+
+bool Checkpointer::dueEverywhere(bool now, int signal) const {
+    const bool mine = now || signal != 0 || due();
+    // The wall clock differs between ranks: a checkpoint when any rank finds one due.
+    return m_view != nullptr && m_view->distributed() ? m_view->communicator().anyOf(mine) : mine;
 }
 
 void Checkpointer::safePoint(std::string_view stage,
                              const std::function<CheckpointValues()>& progress, bool now) {
-    checkHealth(m_solver, m_solver.walls(), m_limits);
+    const auto health = [this] { checkHealth(*m_solver, m_solver->walls(), m_limits); };
+    if (m_view != nullptr) {
+        m_view->together(health); // each rank checks its own; every rank stops if one fails
+    } else {
+        health();
+    }
     // Safe points run between steps, outside the parallel regions; should one ever run on a
     // team, only the master thread's acts on a signal, so the checkpoint is written once.
-    const int signal = omp_get_thread_num() == 0 ? pendingStopSignal() : 0;
-    if (now || signal != 0 || due()) {
+    int signal = omp_get_thread_num() == 0 ? pendingStopSignal() : 0;
+    if (m_view != nullptr && m_view->distributed()) {
+        // mpirun forwards a signal to every rank, not at the same step: the first seen counts.
+        signal = static_cast<int>(m_view->communicator().maxOf(signal));
+    }
+    if (dueEverywhere(now, signal)) {
         write(stage, progress());
     }
     if (signal != 0) {
         throw StopRequested(signal,
                             fmt::format("{}: checkpoint written at {} step {}; resume "
                                         "with --resume",
-                                        stopSignalName(signal), stage, m_solver.stepCount()));
+                                        stopSignalName(signal), stage, m_solver->stepCount()));
     }
 }
 
@@ -88,13 +115,21 @@ void Checkpointer::write(std::string_view stage, CheckpointValues progress) {
     for (const Contributor& contributor : m_contributors) {
         contributor(progress);
     }
-    fs::create_directories(m_folder);
-    writeCheckpoint(checkpointPath(m_folder, m_solver.stepCount()),
-                    CheckpointHeader{std::string(stage), std::move(progress), m_case_toml, ""},
-                    m_solver);
-    pruneCheckpoints(m_folder, kKeep);
+    const auto write_from = [&](const DemSolver& state) {
+        fs::create_directories(m_folder);
+        writeCheckpoint(checkpointPath(m_folder, state.stepCount()),
+                        CheckpointHeader{std::string(stage), std::move(progress), m_case_toml, ""},
+                        state);
+        pruneCheckpoints(m_folder, kKeep);
+    };
+    if (m_view != nullptr) {
+        const DemSolver& whole = m_view->whole();
+        m_view->onWriter([&] { write_from(whole); });
+    } else {
+        write_from(*m_solver);
+    }
     m_last_time = Clock::now();
-    m_last_step = m_solver.stepCount();
+    m_last_step = m_solver->stepCount();
 }
 
 void Checkpointer::finished(std::string_view stage, CheckpointValues progress) {

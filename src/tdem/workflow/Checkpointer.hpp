@@ -4,6 +4,7 @@
 #include "tdem/io/Checkpoint.hpp"
 #include "tdem/solver/DemSolver.hpp"
 #include "tdem/solver/HealthCheck.hpp"
+#include "tdem/workflow/BedView.hpp"
 
 #include <chrono>
 #include <cstdint>
@@ -36,6 +37,14 @@ public:
     /// only damaged ones or the case has changed.
     std::optional<CheckpointHeader> resume(DemSolver& solver);
 
+    /// From now on the run steps `solver` and writes through `view` (the solver given to the
+    /// constructor restores a checkpoint; under MPI it is the whole bed's serial solver, and the
+    /// run steps this rank's DistributedDem). Under MPI every decision (blow-up, a stop signal,
+    /// a checkpoint due) is taken alike on every rank, and rank 0 writes the checkpoint from the
+    /// gathered bed (GatheredBed): particles in id order, histories by id pair, so it restores
+    /// onto any rank count, one included.
+    void runOn(const DemSolver& solver, BedView& view);
+
     void addContributor(Contributor contributor);
 
     /// The blow-up check; then, when one is due or `now`, a checkpoint of `stage` with
@@ -50,12 +59,15 @@ public:
 
 private:
     bool due() const;
+    /// Whether a checkpoint is due (`now`, a stop signal, or due()), the same answer on every rank.
+    bool dueEverywhere(bool now, int signal) const;
 
     std::filesystem::path m_folder;
     std::string m_case_toml;
     double m_interval_s;
     std::uint64_t m_every_steps;
-    const DemSolver& m_solver;
+    const DemSolver* m_solver;
+    BedView* m_view = nullptr;
     HealthLimits m_limits;
     std::vector<Contributor> m_contributors;
     std::chrono::steady_clock::time_point m_last_time;

@@ -70,13 +70,14 @@ Progress::Milestone estimateCompress(const CompressSettings& settings, const Com
 
 namespace {
 
-/// The highest sphere top [m].
-double bedTop(const Particles& particles) {
+/// The highest sphere top [m], over every rank of a distributed run (a maximum rounds nothing).
+double bedTop(DemSolver& solver) {
+    const Particles& particles = solver.particles();
     double top = 0.0;
     for (std::size_t i = 0; i < particles.localCount(); ++i) {
         top = std::max(top, particles.position[i].z + particles.radius[i]);
     }
-    return top;
+    return solver.maxOverRanks(top);
 }
 
 /// The plate's speed before its first contact [m/s]; refuses one that could cross the margin
@@ -105,14 +106,19 @@ CompressResult compress(DemSolver& solver, const CompressSettings& settings, Pro
     }
     auto* plate = std::get_if<PlaneWall>(&walls.walls[*plate_index].shape);
     const Particles& particles = solver.particles();
-    if (particles.empty() || settings.target_pressures.empty()) {
+    // A rank of a distributed run may hold no particle: count and radius over every rank.
+    const double some = solver.maxOverRanks(particles.localCount() > 0 ? 1.0 : 0.0);
+    if (some == 0.0 || settings.target_pressures.empty()) {
         throw Error("compress: there are no particles or no target pressures");
     }
-    const double smallest_radius =
-        *std::min_element(particles.radius.begin(), particles.radius.end());
+    double smallest_radius = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < particles.localCount(); ++i) {
+        smallest_radius = std::min(smallest_radius, particles.radius[i]);
+    }
+    smallest_radius = -solver.maxOverRanks(-smallest_radius);
     const double approach_speed = checkedApproachSpeed(settings, solver.dt());
     if (!resume) {
-        plate->point.z = bedTop(particles) + settings.start_gap;
+        plate->point.z = bedTop(solver) + settings.start_gap;
         plate->velocity = {0.0, 0.0, -settings.plate_speed};
         solver.refresh();
     }
@@ -141,7 +147,7 @@ CompressResult compress(DemSolver& solver, const CompressSettings& settings, Pro
         // margin below it (a sphere still settling can open the gap again), else at
         // plate_speed: so every contact starts with the plate at plate_speed, as without it.
         if (!result.touched && approach_speed > settings.plate_speed) {
-            const bool far = plate->point.z - bedTop(particles) > settings.approach_margin;
+            const bool far = plate->point.z - bedTop(solver) > settings.approach_margin;
             plate->velocity = {0.0, 0.0, -(far ? approach_speed : settings.plate_speed)};
         }
         solver.step();
@@ -155,7 +161,7 @@ CompressResult compress(DemSolver& solver, const CompressSettings& settings, Pro
             result.plate_curve.push_back(now);
             progress.update(
                 now.time, solver.stepCount(),
-                estimateCompress(settings, result, now.plate_z, bedTop(particles), solver.dt()));
+                estimateCompress(settings, result, now.plate_z, bedTop(solver), solver.dt()));
         }
         if (now.pressure >= settings.target_pressures[next]) {
             if (settings.relax_time > 0.0) {

@@ -4,6 +4,7 @@
 #include "tdem/io/AtomicFile.hpp"
 #include "tdem/io/CaseFile.hpp"
 #include "tdem/io/ParticleFile.hpp"
+#include "tdem/parallel/DistributedDem.hpp"
 #include "tdem/workflow/Bed.hpp"
 #include "tdem/workflow/Plots.hpp"
 #include "tdem/workflow/stages/CompressStage.hpp"
@@ -26,7 +27,15 @@ using Clock = std::chrono::steady_clock;
 
 /// The case's stages, in the order they run. Each refuses, when built, a stage that could never
 /// end, before anything is written.
-std::vector<std::unique_ptr<Stage>> caseStages(const CaseConfig& config, double dt) {
+std::vector<std::unique_ptr<Stage>> caseStages(const CaseConfig& config, double dt, int ranks) {
+    if (ranks > 1 && config.heat) {
+        throw Error({config.source.string(), 0, "heat"},
+                    fmt::format("{} MPI ranks: the DEM stages (settle, simulate, compress) run "
+                                "distributed, the heat stage not yet; run the case on one rank "
+                                "(without mpirun), or drop [heat] to run its DEM stages under "
+                                "mpirun",
+                                ranks));
+    }
     std::vector<std::unique_ptr<Stage>> stages;
     if (config.settle) {
         stages.push_back(std::make_unique<SettleStage>(config, dt));
@@ -64,10 +73,13 @@ std::size_t resumedStage(const std::vector<std::unique_ptr<Stage>>& stages,
 Json runSummary(const RunContext& context, const CheckpointHeader* resumed) {
     Json study = Json::object();
     study["case"] = context.config.source.string();
-    study["particles"] = context.bed.particles.localCount();
+    study["particles"] = context.bed.particles.localCount(); // the whole bed, any rank count
     study["dt"] = context.solver.dt();
     study["rayleigh_time"] = rayleighTime(context.bed.particles, context.bed.materials);
     study["threads"] = omp_get_max_threads();
+    if (context.view.distributed()) {
+        study["ranks"] = context.view.communicator().size();
+    }
     if (resumed) {
         study["resumed_at_stage"] = resumed->stage;
         study["resumed_at_time"] = context.solver.time();
@@ -100,20 +112,37 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
     if (threads > 0) {
         omp_set_num_threads(threads);
     }
-    fs::create_directories(out);
-    Progress progress(options.quiet);
+    const Communicator world;
+    Progress progress(options.quiet || world.rank() != 0);
+    // Every rank makes the same whole bed (insertion does not depend on the rank count) and
+    // restores a checkpoint into its serial solver; under MPI each then takes its share.
     Bed bed = makeBed(config);
-    DemSolver solver = makeSolver(config, bed);
-    const std::vector<std::unique_ptr<Stage>> stages = caseStages(config, solver.dt());
+    DemSolver serial = makeSolver(config, bed);
+    const std::vector<std::unique_ptr<Stage>> stages =
+        caseStages(config, serial.dt(), world.size());
     const std::string case_toml = toToml(config);
-    Checkpointer checkpointer(out / "checkpoints", case_toml, config.output, solver);
+    Checkpointer checkpointer(out / "checkpoints", case_toml, config.output, serial);
     std::optional<CheckpointHeader> resumed;
     if (options.resume) {
-        resumed = checkpointer.resume(solver);
+        resumed = checkpointer.resume(serial);
     }
-    writeFileAtomic(out / "case.toml", case_toml);
+    std::unique_ptr<DistributedDem> distributed;
+    if (world.size() > 1) {
+        distributed = std::make_unique<DistributedDem>(bed.particles, serial.walls(), bed.materials,
+                                                       serial.settings());
+        if (resumed) {
+            distributed->adopt(serial);
+        }
+    }
+    DemSolver& solver = distributed ? distributed->solver() : serial;
+    BedView view = distributed ? BedView(*distributed) : BedView(serial);
+    checkpointer.runOn(solver, view);
+    view.onWriter([&] {
+        fs::create_directories(out);
+        writeFileAtomic(out / "case.toml", case_toml);
+    });
 
-    RunContext context{config, out, bed, solver, progress, checkpointer, {}, {}};
+    RunContext context{config, out, bed, solver, progress, checkpointer, view, {}, {}};
     const CheckpointHeader* from = resumed ? &*resumed : nullptr;
     for (const auto& stage : stages) {
         stage->prepare(context, from);
@@ -129,12 +158,14 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
         }
         study[std::string(stage.name())] = stage.run(context, k == first ? from : nullptr);
     }
-    study["plate_z"] = plateHeight(bed.walls);
+    study["plate_z"] = plateHeight(solver.walls());
     study["wall_time_s"] = secondsSince(run_start);
-    writeJsonFile(out / "summary.json", study);
-    if (config.output.plots && !options.no_plots) {
-        plotOutputs(out, options.quiet);
-    }
+    view.onWriter([&] {
+        writeJsonFile(out / "summary.json", study);
+        if (config.output.plots && !options.no_plots) {
+            plotOutputs(out, options.quiet);
+        }
+    });
 }
 
 std::string describeCase(const CaseConfig& config) {

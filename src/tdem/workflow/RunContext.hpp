@@ -4,6 +4,7 @@
 #include "tdem/core/Particles.hpp"
 #include "tdem/solver/DemSolver.hpp"
 #include "tdem/workflow/Bed.hpp"
+#include "tdem/workflow/BedView.hpp"
 #include "tdem/workflow/Checkpointer.hpp"
 #include "tdem/workflow/CoupledHeat.hpp"
 #include "tdem/workflow/Progress.hpp"
@@ -23,7 +24,9 @@ struct SavedBed {
 };
 
 /// What the stages of one run share: the case, the output folder, the bed and its solver, the
-/// checkpointer, and what one stage hands to a later one.
+/// checkpointer, and what one stage hands to a later one. Under MPI `solver` steps this rank's
+/// share of the bed (DistributedDem) and `bed` holds the whole bed only as it was made or
+/// restored: a stage reads the whole bed now, and writes, through `view`.
 struct RunContext {
     const CaseConfig& config;
     const std::filesystem::path& out;
@@ -31,9 +34,11 @@ struct RunContext {
     DemSolver& solver;
     Progress& progress;
     Checkpointer& checkpointer;
+    BedView& view;
     /// [heat] coupled = true: heat advanced inside the DEM stages (the heat stage attaches it).
     std::optional<CoupledHeat> coupled;
-    /// Beds saved by the compress stage for the static heat stage, in target order.
+    /// Beds saved by the compress stage for the static heat stage, in target order; under MPI
+    /// each is the whole bed in id order, on every rank.
     std::vector<SavedBed> saved_beds;
 };
 

@@ -7,7 +7,8 @@ namespace tdem {
 
 SettleResult settle(DemSolver& solver, const SettleSettings& settings, Progress& progress,
                     const std::function<void(const SettleStart&)>& on_check,
-                    std::optional<SettleStart> resume) {
+                    std::optional<SettleStart> resume,
+                    const std::function<double()>& mean_kinetic_energy) {
     const Particles& particles = solver.particles();
     const double n = static_cast<double>(std::max<std::size_t>(particles.localCount(), 1));
     const SettleStart began = resume.value_or(SettleStart{solver.time(), solver.stepCount()});
@@ -20,7 +21,8 @@ SettleResult settle(DemSolver& solver, const SettleSettings& settings, Progress&
         solver.run(interval);
         result.time = solver.time() - start;
         result.steps = solver.stepCount() - first_step;
-        result.kinetic_energy_per_particle = particles.kineticEnergy() / n;
+        result.kinetic_energy_per_particle =
+            mean_kinetic_energy ? mean_kinetic_energy() : particles.kineticEnergy() / n;
         progress.update(result.time, solver.stepCount(), result.time / settings.max_time);
         if (result.time >= settings.min_time &&
             result.kinetic_energy_per_particle < settings.kinetic_energy_per_particle) {

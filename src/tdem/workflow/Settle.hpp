@@ -38,9 +38,12 @@ struct SettleStart {
 /// check_interval steps after min_time) or the time cap; says which ended it. `on_check` (may be
 /// empty) is called at every check after which the stage goes on (a safe point for frames and
 /// checkpoints). `resume`: continue a stage that began at that time and step (from a checkpoint
-/// written at a check); by default it begins now.
+/// written at a check); by default it begins now. `mean_kinetic_energy`: the bed's mean kinetic
+/// energy per particle [J], where the solver's particles are not the whole bed (one rank of a
+/// distributed run); empty: the solver's.
 SettleResult settle(DemSolver& solver, const SettleSettings& settings, Progress& progress,
                     const std::function<void(const SettleStart&)>& on_check = {},
-                    std::optional<SettleStart> resume = std::nullopt);
+                    std::optional<SettleStart> resume = std::nullopt,
+                    const std::function<double()>& mean_kinetic_energy = {});
 
 } // namespace tdem

@@ -10,7 +10,11 @@
 
 namespace tdem {
 
-StageOutput::StageOutput(std::filesystem::path dir, bool vtk) : m_dir(std::move(dir)) {
+StageOutput::StageOutput(std::filesystem::path dir, bool vtk, bool writes)
+    : m_dir(std::move(dir)), m_writes(writes), m_framing(vtk) {
+    if (!m_writes) {
+        return;
+    }
     std::filesystem::create_directories(m_dir);
     if (vtk) {
         m_vtk.emplace(m_dir, "frames");
@@ -24,6 +28,9 @@ void StageOutput::frame(const Particles& particles, double time) {
 }
 
 void StageOutput::save(const DemSolver& solver, const Json& summary) const {
+    if (!m_writes) {
+        return;
+    }
     writeParticlesCsv(m_dir / "state.csv", solver.particles());
     PairContacts pairs;
     WallContacts wall_contacts;
@@ -37,6 +44,23 @@ void StageOutput::save(const DemSolver& solver, const Json& summary) const {
         table.write(m_dir / "contacts.csv");
     }
     writeJsonFile(m_dir / "summary.json", summary);
+}
+
+StageOutput openStageOutput(const BedView& view, std::filesystem::path dir, bool vtk) {
+    std::optional<StageOutput> output;
+    view.onWriter([&] { output.emplace(dir, vtk); });
+    if (!output) {
+        output.emplace(std::move(dir), vtk, false);
+    }
+    return std::move(*output);
+}
+
+void writeFrame(BedView& view, StageOutput& output) {
+    if (!output.framing()) {
+        return;
+    }
+    const DemSolver& whole = view.whole();
+    view.onWriter([&] { output.frame(whole.particles(), whole.time()); });
 }
 
 Json packingSummary(const CaseConfig& config, const DemSolver& solver) {

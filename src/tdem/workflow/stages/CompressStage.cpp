@@ -142,32 +142,38 @@ CompressResult CompressStage::restore(RunContext& context, const CheckpointHeade
 Json CompressStage::run(RunContext& context, const CheckpointHeader* resumed) {
     const auto start = Clock::now();
     DemSolver& solver = context.solver;
-    const std::vector<double>& radius = solver.particles().radius;
+    // The whole bed's largest radius (as made: radii do not change), the same on every rank.
+    const std::vector<double>& radius = context.bed.particles.radius;
     m_settings.approach_margin =
         radius.empty() ? 0.0 : kApproachMargin * *std::max_element(radius.begin(), radius.end());
-    StageOutput output(context.out / name(), context.config.output.vtk);
+    StageOutput output =
+        openStageOutput(context.view, context.out / name(), context.config.output.vtk);
     std::optional<CompressResult> so_far;
     if (resumed) {
         so_far = restore(context, *resumed);
     }
     auto bed_start = Clock::now();
     const auto save_bed = [&](const TargetReached& t) {
-        StageOutput bed_output(output.dir() / pressureLabel(t.target_pressure), false);
-        Json summary = packingSummary(context.config, solver);
+        StageOutput bed_output =
+            openStageOutput(context.view, output.dir() / pressureLabel(t.target_pressure), false);
+        const DemSolver& whole = context.view.whole();
+        Json summary = packingSummary(context.config, whole);
         summary["target_pressure"] = t.target_pressure;
         summary["pressure"] = t.plate.pressure;
         summary["force"] = t.plate.force;
         summary["plate_z"] = t.plate.plate_z;
         summary["height_decrease"] = t.height_decrease;
         summary["time"] = t.plate.time;
-        addBedLoad(summary, bedLoad(solver, m_settings.container_radius));
+        addBedLoad(summary, bedLoad(whole, m_settings.container_radius));
         summary["wall_time_s"] = secondsSince(bed_start);
         bed_start = Clock::now();
-        bed_output.save(solver, summary);
-        output.frame(context.bed.particles, solver.time());
+        context.view.onWriter([&] {
+            bed_output.save(whole, summary);
+            output.frame(whole.particles(), whole.time());
+        });
         if (m_heat_after) {
             context.saved_beds.push_back(
-                {pressureLabel(t.target_pressure), context.bed.particles, t.plate.plate_z});
+                {pressureLabel(t.target_pressure), whole.particles(), t.plate.plate_z});
         }
     };
     const auto safe_point = [&](const CompressResult& state, bool target_saved) {
@@ -176,24 +182,29 @@ Json CompressStage::run(RunContext& context, const CheckpointHeader* resumed) {
         context.checkpointer.safePoint(
             name(),
             [&] {
-                writePlateCurve(output.dir() / "plate.csv", state.plate_curve);
+                context.view.onWriter(
+                    [&] { writePlateCurve(output.dir() / "plate.csv", state.plate_curve); });
                 return CompressProgress::toCheckpoint(state);
             },
             target_saved && !last);
     };
     const CompressResult result =
         compress(solver, m_settings, context.progress, save_bed, safe_point, std::move(so_far));
-    writePlateCurve(output.dir() / "plate.csv", result.plate_curve);
-    // The beds' summaries from their files, so a resumed stage lists them as a whole one.
-    Json beds = Json::array();
-    for (const TargetReached& t : result.targets) {
-        beds.push(readJsonFile(output.dir() / pressureLabel(t.target_pressure) / "summary.json"));
-    }
+    // The beds' summaries from their files, so a resumed stage lists them as a whole one (the
+    // rank that writes reads them: the run's summary.json is its).
     Json summary = Json::object();
-    summary["first_contact_plate_z"] = result.first_contact_plate_z;
-    summary["beds"] = beds;
-    summary["wall_time_s"] = secondsSince(start);
-    writeJsonFile(output.dir() / "summary.json", summary);
+    context.view.onWriter([&] {
+        writePlateCurve(output.dir() / "plate.csv", result.plate_curve);
+        Json beds = Json::array();
+        for (const TargetReached& t : result.targets) {
+            beds.push(
+                readJsonFile(output.dir() / pressureLabel(t.target_pressure) / "summary.json"));
+        }
+        summary["first_contact_plate_z"] = result.first_contact_plate_z;
+        summary["beds"] = beds;
+        summary["wall_time_s"] = secondsSince(start);
+        writeJsonFile(output.dir() / "summary.json", summary);
+    });
     context.checkpointer.finished(name(), CompressProgress::toCheckpoint(result));
     return summary;
 }

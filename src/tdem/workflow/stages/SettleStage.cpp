@@ -26,7 +26,8 @@ SettleStage::SettleStage(const CaseConfig& config, double dt)
 Json SettleStage::run(RunContext& context, const CheckpointHeader* resumed) {
     const auto start = std::chrono::steady_clock::now();
     DemSolver& solver = context.solver;
-    StageOutput output(context.out / name(), context.config.output.vtk);
+    StageOutput output =
+        openStageOutput(context.view, context.out / name(), context.config.output.vtk);
     std::optional<SettleStart> from;
     if (resumed) {
         from = SettleProgress::fromCheckpoint(*resumed).start;
@@ -36,22 +37,26 @@ Json SettleStage::run(RunContext& context, const CheckpointHeader* resumed) {
         solver, m_settings, context.progress,
         [&](const SettleStart& began) {
             if (solver.stepCount() - last_frame >= m_frame_every) {
-                output.frame(context.bed.particles, solver.time());
+                writeFrame(context.view, output);
                 last_frame = solver.stepCount();
             }
             context.checkpointer.safePoint(name(),
                                            [&] { return SettleProgress{began}.toCheckpoint(); });
         },
-        from);
-    output.frame(context.bed.particles, solver.time());
-    Json summary = packingSummary(context.config, solver);
+        from,
+        context.view.distributed()
+            ? std::function<double()>([&] { return context.view.meanKineticEnergy(); })
+            : std::function<double()>{});
+    writeFrame(context.view, output);
+    const DemSolver& whole = context.view.whole();
+    Json summary = packingSummary(context.config, whole);
     summary["ended_by"] = result.endedBy();
     summary["settled"] = result.settled;
     summary["time"] = result.time;
     summary["steps"] = result.steps;
     summary["kinetic_energy_per_particle"] = result.kinetic_energy_per_particle;
     summary["wall_time_s"] = secondsSince(start);
-    output.save(solver, summary);
+    context.view.onWriter([&] { output.save(whole, summary); });
     context.checkpointer.finished(name());
     return summary;
 }

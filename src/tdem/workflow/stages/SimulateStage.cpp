@@ -22,8 +22,8 @@ SimulateStage::SimulateStage(const CaseConfig& config, double dt)
 Json SimulateStage::run(RunContext& context, const CheckpointHeader* resumed) {
     const auto start = std::chrono::steady_clock::now();
     DemSolver& solver = context.solver;
-    Particles& particles = context.bed.particles;
-    StageOutput output(context.out / name(), context.config.output.vtk);
+    StageOutput output =
+        openStageOutput(context.view, context.out / name(), context.config.output.vtk);
     const std::uint64_t chunk = std::max<std::uint64_t>(1, m_steps / 100);
     const SimulateProgress began =
         resumed ? SimulateProgress::fromCheckpoint(*resumed) : SimulateProgress{solver.stepCount()};
@@ -39,13 +39,15 @@ Json SimulateStage::run(RunContext& context, const CheckpointHeader* resumed) {
         }
     }
     context.progress.finish(fmt::format("{} steps", m_steps));
-    output.frame(particles, solver.time());
-    Json summary = packingSummary(context.config, solver);
+    writeFrame(context.view, output);
+    const DemSolver& whole = context.view.whole();
+    Json summary = packingSummary(context.config, whole);
     summary["time"] = solver.time();
+    const Particles& particles = whole.particles();
     summary["kinetic_energy_per_particle"] =
         particles.kineticEnergy() / static_cast<double>(particles.localCount());
     summary["wall_time_s"] = secondsSince(start);
-    output.save(solver, summary);
+    context.view.onWriter([&] { output.save(whole, summary); });
     context.checkpointer.finished(name());
     return summary;
 }
