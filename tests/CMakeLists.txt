@@ -19,6 +19,10 @@ function(tdem_add_test_suite label)
     target_compile_definitions(${target} PRIVATE TDEM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                  TDEM_BINARY="$<TARGET_FILE:tdem>")
     add_dependencies(${target} tdem)
+    if(TDEM_MPI)
+        # Tests that run the binary under mpirun (tests/regression/MpiRunTest.cpp).
+        target_compile_definitions(${target} PRIVATE TDEM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+    endif()
     # One OpenMP thread per test process unless a test asks for more (the determinism tests do):
     # ctest runs tests side by side, and spinning OpenMP teams on shared cores crawl.
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
