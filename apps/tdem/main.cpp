@@ -147,8 +147,9 @@ int main(int argc, char** argv) {
         if (const tdem::Communicator world; world.size() > 1 && !*run) {
             // Every rank would run the whole study into the same folder.
             throw tdem::Error(fmt::format(
-                "{} ranks: `tdem run CASE` and `tdem check` run under mpirun; `reproduce` and "
-                "the default case run on one rank: start tdem without mpirun, threads with -j",
+                "{} ranks: `tdem run CASE`, `tdem bench` and `tdem check` run under mpirun; "
+                "`reproduce` and the default case run on one rank: start tdem without mpirun, "
+                "threads with -j",
                 world.size()));
         }
         // Only runs poll for a stop signal; `check` and `bench` keep the default (end at once).

@@ -1,19 +1,21 @@
 // `mpirun -np N tdem run`: the real binary under Open MPI at 1 to 4 ranks against the serial run
-// of the same case (a settled 800-sphere bed from tests/data, settled again for 2090 steps, then
-// compressed to two target pressures, ~4700 steps in all); kill -9 of an mpirun mid-compression
+// of the same case (a settled 800-sphere bed from tests/data, settled again for 836 steps, then
+// compressed to two target pressures, ~2300 steps in all); kill -9 of an mpirun mid-compression
 // and --resume on another rank count, MPI -> serial included; bad input and a blow-up on one rank
 // under MPI end every rank with one message.
 //
 // The bounds (docs/reliability.md, "Determinism under MPI"): one rank is the serial run bit for
 // bit. On more ranks a particle near a cut plane adds its pair forces in another order (local
 // neighbours, then ghosts), a difference of an ulp that the bed's contacts amplify step after
-// step: measured on this case, at 2, 3 and 4 ranks, positions at most 1.6e-15 m apart after the
-// settle, 1.3e-12 m at the first target and 6.5e-11 m at the second; plate forces 1.6e-7 of
-// the force. The bounds below, 1e-9 m (5e-7 of a radius) and 1e-5 of the force, leave a factor
-// ~15 and ~60 over that, while any real fault (a lost pair, a ghost a step late, a wrong wall
-// sum) moves positions by orders of magnitude more within a few steps. The steps themselves are
-// the same on every rank count: the plate curve's rows come at the same times, bit for bit.
+// step (about tenfold every 500 steps here). Measured on this case at 2, 3 and 4 ranks:
+// positions at most 1.8e-16 m apart after the settle, 2.7e-14 m at the first target and
+// 1.7e-13 m at the second; plate forces 5e-10 of the force. The bounds, 1e-11 m (5e-9 of a
+// radius) and 1e-7 of the force, leave a factor 60 and 200 over that for other machines' and
+// resumes' orders, while a real fault (a pair lost, a ghost a step late, a wall force summed
+// wrong) moves a sphere by more than that within one step. The steps themselves are the same on
+// every rank count: the plate curve's rows come at the same times, bit for bit.
 
+#include "../unit/io/TestFiles.hpp"
 #include "tdem/core/Error.hpp"
 #include "tdem/io/Checkpoint.hpp"
 #include "tdem/io/Csv.hpp"
@@ -36,8 +38,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kMpiPositionBound = 1e-9; // [m]
-constexpr double kMpiForceBound = 1e-5;    // of the plate force
+constexpr double kMpiPositionBound = 1e-11; // [m]
+constexpr double kMpiForceBound = 1e-7;     // of the plate force
 
 constexpr const char* kMpiCase = R"([material]
 youngs_modulus = 5.0e8
@@ -47,12 +49,13 @@ height = 0.2
 [particles]
 file = "bed.csv"
 [settle]
-max_time = 0.01
-min_time = 0.01
+max_time = 0.004
+min_time = 0.004
 kinetic_energy_per_particle = 1.0e-30
-check_interval = 0.002
+check_interval = 0.001
 [compress]
-plate_speed = 0.2
+plate_speed = 0.4
+approach_speed = 0.4
 start_gap = 0.0005
 target_pressures = [0.3e4, 1e4]
 record_interval = 5e-5
@@ -62,31 +65,20 @@ checkpoint_interval = 1000
 checkpoint_steps = 400
 )";
 
-std::string readWhole(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using tdem::test::readText;
 
-/// A folder with the case and its bed, removed at the end.
+/// A scratch folder with the case and its bed.
 class MpiRunFolder {
 public:
     explicit MpiRunFolder(const std::string& name, const std::string& case_text = kMpiCase)
-        : m_path(fs::temp_directory_path() /
-                 ("tdem-mpirun-" + name + "-" + std::to_string(::getpid()))) {
-        fs::remove_all(m_path);
-        fs::create_directories(m_path);
-        std::ofstream(m_path / "case.toml") << case_text;
-        fs::copy_file(fs::path(TDEM_TEST_DATA_DIR) / "settled-bed-800.csv", m_path / "bed.csv");
+        : m_dir("mpirun-" + name) {
+        tdem::test::writeText(m_dir / "case.toml", case_text);
+        fs::copy_file(fs::path(TDEM_TEST_DATA_DIR) / "settled-bed-800.csv", m_dir / "bed.csv");
     }
-    MpiRunFolder(const MpiRunFolder&) = delete;
-    MpiRunFolder& operator=(const MpiRunFolder&) = delete;
-    ~MpiRunFolder() { fs::remove_all(m_path); }
-    const fs::path& path() const noexcept { return m_path; }
+    const fs::path& path() const noexcept { return m_dir.path(); }
 
 private:
-    fs::path m_path;
+    tdem::test::TempDir m_dir;
 };
 
 /// The command line that runs the case into `out` on `ranks` ranks (0: plain tdem, no mpirun).
@@ -167,20 +159,20 @@ TEST_P(MpiRun, PlateCurveAndBedsMatchTheSerialRun) {
     }
     const int ranks = GetParam();
     const MpiRunFolder folder("ranks" + std::to_string(ranks));
-    ASSERT_EQ(runIn(folder.path(), 0, "serial"), 0) << readWhole(folder.path() / "log-serial.txt");
-    ASSERT_EQ(runIn(folder.path(), ranks, "mpi"), 0) << readWhole(folder.path() / "log-mpi.txt");
+    ASSERT_EQ(runIn(folder.path(), 0, "serial"), 0) << readText(folder.path() / "log-serial.txt");
+    ASSERT_EQ(runIn(folder.path(), ranks, "mpi"), 0) << readText(folder.path() / "log-mpi.txt");
     if (ranks == 1) {
         // One rank takes the serial path: the same files, byte for byte.
         for (const char* file : kMpiCompared) {
-            EXPECT_EQ(readWhole(folder.path() / "mpi" / file),
-                      readWhole(folder.path() / "serial" / file))
+            EXPECT_EQ(readText(folder.path() / "mpi" / file),
+                      readText(folder.path() / "serial" / file))
                 << file;
         }
         return;
     }
     expectMatchesTheSerialRun(folder.path(), "serial", "mpi");
     // The summaries have the serial run's form: the same keys, the whole bed's counts.
-    const std::string summary = readWhole(folder.path() / "mpi" / "summary.json");
+    const std::string summary = readText(folder.path() / "mpi" / "summary.json");
     EXPECT_NE(summary.find("\"particles\": 800"), std::string::npos) << summary;
     EXPECT_NE(summary.find("\"ranks\": " + std::to_string(ranks)), std::string::npos) << summary;
 }
@@ -211,7 +203,7 @@ bool midCompressCheckpoint(const fs::path& dir, const std::string& out) {
 /// group, so a group kill would miss them) with SIGKILL, as a batch system ends a job.
 void killTree(pid_t pid) {
     for (const auto& entry : fs::directory_iterator("/proc")) {
-        const std::string stat = readWhole(entry.path() / "stat");
+        const std::string stat = readText(entry.path() / "stat");
         const std::size_t close = stat.rfind(')');
         if (close == std::string::npos) {
             continue;
@@ -259,12 +251,12 @@ void expectResumeOnAnotherRankCount(int killed_ranks, int resumed_ranks) {
     const MpiRunFolder folder("resume" + std::to_string(killed_ranks) + "to" +
                               std::to_string(resumed_ranks));
     const fs::path& dir = folder.path();
-    ASSERT_EQ(runIn(dir, 0, "serial"), 0) << readWhole(dir / "log-serial.txt");
+    ASSERT_EQ(runIn(dir, 0, "serial"), 0) << readText(dir / "log-serial.txt");
     ASSERT_TRUE(runAndKillMidCompression(dir, killed_ranks, "run"))
         << "the run ended before a checkpoint in the compress stage";
-    ASSERT_EQ(runIn(dir, resumed_ranks, "run", " --resume"), 0) << readWhole(dir / "log-run.txt");
-    EXPECT_NE(readWhole(dir / "log-run.txt").find("(stage compress unfinished"), std::string::npos)
-        << readWhole(dir / "log-run.txt");
+    ASSERT_EQ(runIn(dir, resumed_ranks, "run", " --resume"), 0) << readText(dir / "log-run.txt");
+    EXPECT_NE(readText(dir / "log-run.txt").find("(stage compress unfinished"), std::string::npos)
+        << readText(dir / "log-run.txt");
     expectMatchesTheSerialRun(dir, "serial", "run");
 }
 
@@ -308,10 +300,10 @@ TEST(MpiBadInput, AnErrorEveryRankFindsIsPrintedOnceAndEndsEveryRank) {
         GTEST_SKIP() << "a build without MPI";
     }
     std::string bad = kMpiCase;
-    bad.replace(bad.find("plate_speed = 0.2"), 17, "plate_sped = 0.2");
+    bad.replace(bad.find("plate_speed"), 11, "plate_sped");
     const MpiRunFolder folder("badkey", bad);
     EXPECT_NE(runIn(folder.path(), 3, "out"), 0);
-    const std::string log = readWhole(folder.path() / "log-out.txt");
+    const std::string log = readText(folder.path() / "log-out.txt");
     EXPECT_EQ(linesWith(log, "tdem: error:"), 1U) << log;
     EXPECT_NE(log.find("plate_sped"), std::string::npos) << log;
     EXPECT_FALSE(fs::exists(folder.path() / "out")) << "nothing is written before the run";
@@ -323,7 +315,7 @@ TEST(MpiBadInput, AHeatStageIsRefusedBeforeAnythingIsWritten) {
     }
     const MpiRunFolder folder("heat", std::string(kMpiCase) + "[heat]\nduration = 1.0\n");
     EXPECT_NE(runIn(folder.path(), 2, "out"), 0);
-    const std::string log = readWhole(folder.path() / "log-out.txt");
+    const std::string log = readText(folder.path() / "log-out.txt");
     EXPECT_EQ(linesWith(log, "tdem: error:"), 1U) << log;
     EXPECT_NE(log.find("heat stage"), std::string::npos) << log;
     EXPECT_FALSE(fs::exists(folder.path() / "out"));
@@ -338,7 +330,7 @@ TEST(MpiBadInput, ABlowUpOnOneRankEndsEveryRankWithOneMessage) {
     }
     const MpiRunFolder folder("blowup");
     {
-        std::istringstream settled(readWhole(folder.path() / "bed.csv"));
+        std::istringstream settled(readText(folder.path() / "bed.csv"));
         std::ofstream bed(folder.path() / "bed.csv");
         std::string line;
         std::getline(settled, line);
@@ -348,7 +340,7 @@ TEST(MpiBadInput, ABlowUpOnOneRankEndsEveryRankWithOneMessage) {
         }
     }
     EXPECT_NE(runIn(folder.path(), 2, "out"), 0);
-    const std::string log = readWhole(folder.path() / "log-out.txt");
+    const std::string log = readText(folder.path() / "log-out.txt");
     EXPECT_EQ(linesWith(log, "tdem: error:"), 1U) << log;
     EXPECT_NE(log.find("particle 0 is outside the container"), std::string::npos) << log;
     expectNothingHalfWritten(folder.path() / "out");
@@ -362,7 +354,7 @@ TEST(MpiBadInput, AnOutputFolderRankZeroCannotMakeEndsEveryRank) {
     const MpiRunFolder folder("outfile");
     std::ofstream(folder.path() / "plain") << "a file, not a folder\n";
     EXPECT_NE(runIn(folder.path(), 2, "plain/out"), 0);
-    const std::string log = readWhole(folder.path() / logName("plain/out"));
+    const std::string log = readText(folder.path() / logName("plain/out"));
     EXPECT_EQ(linesWith(log, "tdem: error:"), 1U) << log;
 }
 

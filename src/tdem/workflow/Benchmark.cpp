@@ -2,6 +2,8 @@
 
 #include "tdem/analysis/ContactStatistics.hpp"
 #include "tdem/core/Error.hpp"
+#include "tdem/parallel/DistributedDem.hpp"
+#include "tdem/parallel/GatheredBed.hpp"
 #include "tdem/solver/ContactConduction.hpp"
 #include "tdem/solver/DemSolver.hpp"
 #include "tdem/workflow/DenseBed.hpp"
@@ -12,6 +14,7 @@
 #include <chrono>
 #include <fmt/format.h>
 #include <omp.h>
+#include <optional>
 
 namespace tdem {
 namespace {
@@ -118,6 +121,70 @@ Repeat runOnce(const DenseBed& bed, double dt, const BenchmarkOptions& options) 
     return r;
 }
 
+/// runOnce() as one rank of a distributed run (parallel/DistributedDem): the time from a common
+/// start to the last rank's end; the checksum, contacts and energy of the gathered bed in id
+/// order; entries and bytes summed over the ranks (a pair across a cut is listed on both).
+Repeat runOnceDistributed(const DenseBed& bed, double dt, const BenchmarkOptions& options) {
+    if (options.heat) {
+        throw Error("bench --heat: conduction in the contact pass is not distributed over MPI "
+                    "ranks yet; run `tdem bench --heat` without mpirun");
+    }
+    Particles p = bed.particles;
+    const std::vector<Material> materials(options.materials, bed.materials.front());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p.material[i] = static_cast<std::uint16_t>(i % options.materials);
+    }
+    DemSettings settings;
+    settings.dt = dt;
+    settings.skin = options.skin;
+    DistributedDem run(p, bed.walls, materials, settings);
+    const Communicator& comm = run.communicator();
+    const std::size_t builds_before = run.solver().neighbors().builds();
+    comm.maxOf(0.0); // every rank starts the clock together
+    const auto start = std::chrono::steady_clock::now();
+    run.solver().run(options.steps);
+    Repeat r;
+    r.seconds = comm.maxOf(secondsSince(start));
+    r.rebuilds = run.solver().neighbors().builds() - builds_before;
+    const GatheredBed whole(run);
+    const Particles& all = whole.particles();
+    r.checksum = stateChecksum(all);
+    PairContacts pairs;
+    WallContacts wall_contacts;
+    whole.solver().contacts(pairs, wall_contacts);
+    r.contacts_per_particle = meanCoordination(all.size(), pairs);
+    const std::uint64_t mine[2] = {run.solver().neighbors().pairEntries(),
+                                   particleBytes(run.particles()) + run.solver().memoryBytes()};
+    const std::vector<std::uint64_t> sums = comm.sumOf(mine);
+    r.entries_per_particle = static_cast<double>(sums[0]) / static_cast<double>(all.size());
+    r.bytes = sums[1];
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        r.kinetic_energy += 0.5 * all.massOf(i) * norm2(all.velocity[i]);
+    }
+    return r;
+}
+
+/// The dense bed, made (and cached) by rank 0 alone under MPI, then read by the others.
+DenseBed benchBed(const DenseBedSpec& spec, const std::string& path) {
+    const Communicator comm;
+    const auto make = [&] {
+        return loadOrMakeDenseBed(
+            spec, path, [](const std::string& line) { fmt::print(stderr, "  {}\n", line); });
+    };
+    if (comm.size() == 1) {
+        return make();
+    }
+    std::optional<DenseBed> bed;
+    if (comm.rank() == 0) {
+        bed = make();
+    }
+    comm.maxOf(0.0); // the cache file is whole (atomic) once rank 0 is here
+    if (comm.rank() != 0) {
+        bed = make();
+    }
+    return std::move(*bed);
+}
+
 std::vector<int> threadCounts(const BenchmarkOptions& options) {
     std::vector<int> threads = options.threads;
     if (threads.empty()) {
@@ -149,26 +216,30 @@ std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::
                                 options.bed_file));
     }
     const std::vector<int> threads = threadCounts(options);
+    const int ranks = Communicator().size();
     const int threads_before = omp_get_max_threads();
     std::vector<BenchmarkResult> results;
     for (const std::size_t count : options.particles) {
         DenseBedSpec spec = options.bed_spec;
         spec.count = count;
         const std::string path = bedPath(options.bed_file, count);
-        const DenseBed bed = loadOrMakeDenseBed(
-            spec, path, [](const std::string& line) { fmt::print(stderr, "  {}\n", line); });
+        const DenseBed bed = benchBed(spec, path);
         const DenseBedStats& s = bed.stats;
         const double dt = 0.2 * rayleighTime(bed.particles, bed.materials);
         fmt::print(out,
                    "bed {}: {} spheres, height {:.4f} m, bulk solid fraction {:.4f}, "
                    "contacts/particle {:.3f} (+{:.3f} wall); made in {} steps, {:.1f} s\n"
-                   "dt = {:.6e} s, {} steps, median of {}{}{}\n",
+                   "dt = {:.6e} s, {} steps, median of {}{}{}{}\n",
                    path, bed.particles.size(), s.height, s.solid_fraction, s.contacts_per_particle,
                    s.wall_contacts_per_particle, s.steps, s.seconds, dt, options.steps,
                    options.repeats, options.heat ? ", explicit heat step every step" : "",
                    options.materials > 1
                        ? fmt::format(", {} copies of the material in turn", options.materials)
-                       : "");
+                       : "",
+                   ranks > 1 ? fmt::format(", {} MPI ranks (checksum of the gathered bed in id "
+                                           "order)",
+                                           ranks)
+                             : "");
         fmt::print(out, "{:>10} {:>7} {:>16} {:>12} {:>8} {:>10} {:>12} {:>18} {:>10}\n",
                    "particles", "threads", "particle-steps/s", "contacts/p", "rebuilds", "bytes/p",
                    "KE [J]", "checksum", "entries/p");
@@ -178,7 +249,8 @@ std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::
             std::vector<Repeat> repeats;
             repeats.reserve(static_cast<std::size_t>(options.repeats));
             for (int k = 0; k < options.repeats; ++k) {
-                repeats.push_back(runOnce(bed, dt, options));
+                repeats.push_back(ranks > 1 ? runOnceDistributed(bed, dt, options)
+                                            : runOnce(bed, dt, options));
             }
             BenchmarkResult r;
             r.particles = count;
@@ -221,14 +293,22 @@ std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::
 }
 
 int benchmarkCommand(const BenchmarkOptions& options) {
-    const std::vector<BenchmarkResult> results = runBenchmark(options);
+    // Under MPI rank 0 prints; the others run the same steps silently.
+    const bool prints = Communicator().rank() == 0;
+    std::FILE* quiet = prints ? nullptr : std::fopen("/dev/null", "w");
+    const std::vector<BenchmarkResult> results = runBenchmark(options, prints ? stdout : quiet);
+    if (quiet != nullptr) {
+        std::fclose(quiet);
+    }
     bool same = true;
     for (const BenchmarkResult& r : results) {
         const auto first = std::find_if(results.begin(), results.end(),
                                         [&](const auto& x) { return x.particles == r.particles; });
         same = same && r.repeats_agree && r.checksum == first->checksum;
     }
-    fmt::print("checksums {} across thread counts and repeats\n", same ? "agree" : "DIFFER");
+    if (prints) {
+        fmt::print("checksums {} across thread counts and repeats\n", same ? "agree" : "DIFFER");
+    }
     return same ? 0 : 3;
 }
 
