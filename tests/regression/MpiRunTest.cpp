@@ -219,8 +219,8 @@ void killTree(pid_t pid) {
     kill(pid, SIGKILL);
 }
 
-/// Starts the case on `ranks` ranks into `out` and kill -9s it, mpirun and ranks, once a
-/// checkpoint inside the compress stage exists. False if the run ended first.
+/// Starts the case on `ranks` ranks (0: no mpirun) into `out` and kill -9s it, mpirun and ranks,
+/// once a checkpoint inside the compress stage exists. False if the run ended first.
 bool runAndKillMidCompression(const fs::path& dir, int ranks, const std::string& out) {
     const pid_t child = fork();
     if (child == 0) {
@@ -272,6 +272,13 @@ TEST(MpiResume, KilledOnThreeRanksResumesWithoutMpi) {
         GTEST_SKIP() << "a build without MPI";
     }
     expectResumeOnAnotherRankCount(3, 0);
+}
+
+TEST(MpiResume, KilledWithoutMpiResumesOnTwoRanks) {
+    if (!mpiAvailable()) {
+        GTEST_SKIP() << "a build without MPI";
+    }
+    expectResumeOnAnotherRankCount(0, 2);
 }
 
 /// How many lines of `text` contain `what`.
