@@ -40,13 +40,6 @@ Walls latticeContainer() {
     return walls;
 }
 
-DemSettings latticeSettings() {
-    DemSettings s{{0, 0, -9.81}, 0.2 * rayleighTime(Material{}, kLatticeRadius)};
-    s.skin = 2e-5;
-    s.max_skin = 1e-4;
-    return s;
-}
-
 /// The planes of the chosen shape bunched near the low corner: one rank holds every particle.
 DomainGrid lopsidedGrid(const Particles& bed, int ranks) {
     DomainGrid grid = decompositionFor(bed, ranks, std::nullopt, 0.001);
@@ -56,8 +49,8 @@ DomainGrid lopsidedGrid(const Particles& bed, int ranks) {
 TEST(MpiBalance, ThePlanesMoveSoThatEveryRankHoldsItsShareWithinTenPercent) {
     const Communicator comm;
     const Particles bed = latticeBed();
-    DistributedDem run(bed, latticeContainer(), {Material{}}, latticeSettings(),
-                       lopsidedGrid(bed, comm.size()));
+    DistributedDem run(bed, latticeContainer(), {Material{}},
+                       test::smallBedSettings(kLatticeRadius), lopsidedGrid(bed, comm.size()));
     const Particles& p = run.particles();
     const std::vector<std::uint64_t> counts = rankCounts(
         run.exchange().grid(), comm, std::span<const Vec3>(p.position.data(), p.localCount()));
@@ -74,8 +67,8 @@ TEST(MpiBalance, ASettlingBedRunTwiceGivesTheSameBits) {
     const Particles bed = latticeBed();
     Particles first;
     for (int attempt = 0; attempt < 2; ++attempt) {
-        DistributedDem run(bed, latticeContainer(), {Material{}}, latticeSettings(),
-                           lopsidedGrid(bed, comm.size()));
+        DistributedDem run(bed, latticeContainer(), {Material{}},
+                           test::smallBedSettings(kLatticeRadius), lopsidedGrid(bed, comm.size()));
         run.solver().run(1500);
         const Particles whole = test::everyParticle(run.particles(), comm);
         EXPECT_EQ(whole.size(), bed.size());

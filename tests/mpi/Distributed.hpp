@@ -33,6 +33,15 @@ inline Particles everyParticle(const Particles& local, const Communicator& comm)
     return whole;
 }
 
+/// Gravity, dt = 0.2 t_R of spheres of `radius` (Material{}), a skin of 20 um growing to 100 um
+/// while spheres move fast: the settings of the suite's sub-millimetre beds.
+inline DemSettings smallBedSettings(double radius) {
+    DemSettings s{{0, 0, -9.81}, 0.2 * rayleighTime(Material{}, radius)};
+    s.skin = 2e-5;
+    s.max_skin = 1e-4;
+    return s;
+}
+
 /// The plane z = 0, normal up, called "bottom".
 inline Walls floorAtZero() {
     Walls walls;

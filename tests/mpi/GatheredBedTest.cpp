@@ -30,13 +30,6 @@ Particles gatherBed() {
     return p;
 }
 
-DemSettings gatherSettings() {
-    DemSettings s{{0, 0, -9.81}, 0.2 * rayleighTime(Material{}, kGatherRadius)};
-    s.skin = 2e-5;
-    s.max_skin = 1e-4;
-    return s;
-}
-
 /// The run's contact histories, by key, on every rank.
 HistoryTable historiesOf(const DistributedDem& run) {
     HistoryTable mine;
@@ -56,7 +49,8 @@ void expectSameHistories(const HistoryTable& a, const HistoryTable& b) {
 TEST(MpiGatheredBed, HoldsEveryParticleHistoryAndForceOfTheRunBitForBit) {
     const Communicator comm;
     const Particles bed = gatherBed();
-    DistributedDem run(bed, test::floorAtZero(), {Material{}}, gatherSettings());
+    DistributedDem run(bed, test::floorAtZero(), {Material{}},
+                       test::smallBedSettings(kGatherRadius));
     run.solver().run(300);
     const GatheredBed whole(run);
     const Particles& all = whole.particles();
@@ -81,11 +75,12 @@ TEST(MpiGatheredBed, HoldsEveryParticleHistoryAndForceOfTheRunBitForBit) {
 
 TEST(MpiGatheredBed, AdoptedByANewRunItGivesBackTheSameStateAndSprings) {
     const Communicator comm;
-    DistributedDem run(gatherBed(), test::floorAtZero(), {Material{}}, gatherSettings());
+    DistributedDem run(gatherBed(), test::floorAtZero(), {Material{}},
+                       test::smallBedSettings(kGatherRadius));
     run.solver().run(300);
     const GatheredBed whole(run);
     DistributedDem resumed(whole.particles(), whole.solver().walls(), {Material{}},
-                           gatherSettings());
+                           test::smallBedSettings(kGatherRadius));
     resumed.adopt(whole.solver());
     expectSameHistories(historiesOf(resumed), historiesOf(run));
     const Particles before = test::everyParticle(run.particles(), comm);
