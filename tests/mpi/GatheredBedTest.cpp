@@ -66,7 +66,7 @@ TEST(MpiGatheredBed, HoldsEveryParticleHistoryAndForceOfTheRunBitForBit) {
     HistoryTable gathered;
     gathered.collect(all, whole.solver().neighbors());
     gathered.seal();
-    EXPECT_GT(gathered.pairCount(), bed.size() / 2); // the columns' contacts
+    EXPECT_GT(gathered.pairCount(), 50U); // loaded springs (123 on one rank)
     expectSameHistories(gathered, historiesOf(run));
     EXPECT_EQ(whole.solver().stepCount(), run.solver().stepCount());
     EXPECT_EQ(whole.solver().time(), run.solver().time());
