@@ -179,6 +179,63 @@ TEST_P(MpiRun, PlateCurveAndBedsMatchTheSerialRun) {
 
 INSTANTIATE_TEST_SUITE_P(Ranks, MpiRun, ::testing::Values(1, 2, 3, 4));
 
+// The heat stage on its own, from a bed the serial run of kMpiCase compressed to 10 kPa
+// (tests/data/pressed-bed-800.csv, with the plate where that run left it): every rank count
+// heats the very same bed, so the only difference left is the solver's. The steady solve
+// (hypre's BoomerAMG-PCG to a relative residual of 1e-14 against Eigen's LDLT) gives the serial
+// kappa_eff to 1e-10; backward-Euler steps give the serial profiles to 1e-10 of the wall
+// difference (docs/reliability.md, "Heat under MPI").
+constexpr const char* kMpiHeatCase = R"([material]
+youngs_modulus = 5.0e8
+[container]
+radius = 0.015
+height = 0.2
+plate_z = 0.070408339326219482
+[particles]
+file = "bed.csv"
+[heat]
+solver = "implicit"
+duration = 20.0
+dt = 0.5
+profile_times = [5.0, 20.0]
+[output]
+dir = "out"
+)";
+
+class MpiHeatRun : public ::testing::TestWithParam<int> {};
+
+TEST_P(MpiHeatRun, HeatStageGivesTheSerialKappaAndProfiles) {
+    if (!mpiAvailable()) {
+        GTEST_SKIP() << "a build without MPI";
+    }
+    const int ranks = GetParam();
+    const MpiRunFolder folder("heat" + std::to_string(ranks), kMpiHeatCase);
+    fs::copy_file(fs::path(TDEM_TEST_DATA_DIR) / "pressed-bed-800.csv", folder.path() / "bed.csv",
+                  fs::copy_options::overwrite_existing);
+    ASSERT_EQ(runIn(folder.path(), 0, "serial"), 0) << readText(folder.path() / "log-serial.txt");
+    ASSERT_EQ(runIn(folder.path(), ranks, "mpi"), 0) << readText(folder.path() / "log-mpi.txt");
+    const auto kappa = [&](const std::string& out) {
+        const std::string summary = readText(folder.path() / out / "heat/summary.json");
+        const std::size_t at = summary.find("\"kappa_eff\": ");
+        EXPECT_NE(at, std::string::npos) << summary;
+        return std::stod(summary.substr(at + 13));
+    };
+    const double serial_kappa = kappa("serial");
+    EXPECT_GT(serial_kappa, 0.0);
+    EXPECT_NEAR(kappa("mpi"), serial_kappa, 1e-10 * serial_kappa);
+    const tdem::CsvTable serial = tdem::readCsvTable(folder.path() / "serial/heat/profile.csv");
+    const tdem::CsvTable mpi = tdem::readCsvTable(folder.path() / "mpi/heat/profile.csv");
+    ASSERT_EQ(serial.rows(), mpi.rows());
+    ASSERT_GT(serial.rows(), 0U);
+    const double wall_difference = 100.0; // the default walls, 500 K and 400 K
+    for (std::size_t r = 0; r < serial.rows(); ++r) {
+        EXPECT_EQ(serial.at(r, 1), mpi.at(r, 1)) << "bin height, row " << r;
+        EXPECT_NEAR(serial.at(r, 2), mpi.at(r, 2), 1e-10 * wall_difference) << "row " << r;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Ranks, MpiHeatRun, ::testing::Values(2, 3));
+
 /// Whether `dir`/`out`/checkpoints holds a whole checkpoint written inside the compress stage
 /// (the names are given by an atomic rename; one pruned while read is skipped).
 bool midCompressCheckpoint(const fs::path& dir, const std::string& out) {
@@ -316,15 +373,15 @@ TEST(MpiBadInput, AnErrorEveryRankFindsIsPrintedOnceAndEndsEveryRank) {
     EXPECT_FALSE(fs::exists(folder.path() / "out")) << "nothing is written before the run";
 }
 
-TEST(MpiBadInput, AHeatStageIsRefusedBeforeAnythingIsWritten) {
+TEST(MpiBadInput, CoupledHeatIsRefusedBeforeAnythingIsWritten) {
     if (!mpiAvailable()) {
         GTEST_SKIP() << "a build without MPI";
     }
-    const MpiRunFolder folder("heat", std::string(kMpiCase) + "[heat]\nduration = 1.0\n");
+    const MpiRunFolder folder("heat", std::string(kMpiCase) + "[heat]\ncoupled = true\n");
     EXPECT_NE(runIn(folder.path(), 2, "out"), 0);
     const std::string log = readText(folder.path() / "log-out.txt");
     EXPECT_EQ(linesWith(log, "tdem: error:"), 1U) << log;
-    EXPECT_NE(log.find("heat stage"), std::string::npos) << log;
+    EXPECT_NE(log.find("heat.coupled = false"), std::string::npos) << log;
     EXPECT_FALSE(fs::exists(folder.path() / "out"));
 }
 

@@ -29,12 +29,12 @@ using Clock = std::chrono::steady_clock;
 /// The case's stages, in the order they run. Each refuses, when built, a stage that could never
 /// end, before anything is written.
 std::vector<std::unique_ptr<Stage>> caseStages(const CaseConfig& config, double dt, int ranks) {
-    if (ranks > 1 && config.heat) {
-        throw Error({config.source.string(), 0, "heat"},
-                    fmt::format("{} MPI ranks: the DEM stages (settle, simulate, compress) run "
-                                "distributed, the heat stage not yet; run the case on one rank "
-                                "(without mpirun), or drop [heat] to run its DEM stages under "
-                                "mpirun",
+    if (ranks > 1 && config.heat && config.heat->coupled) {
+        throw Error({config.source.string(), 0, "heat.coupled"},
+                    fmt::format("{} MPI ranks: heat inside the DEM step (heat.coupled = true) is "
+                                "not distributed yet; run the case on one rank (without mpirun), "
+                                "or set heat.coupled = false to heat the compressed beds in the "
+                                "heat stage, which runs distributed",
                                 ranks));
     }
     std::vector<std::unique_ptr<Stage>> stages;

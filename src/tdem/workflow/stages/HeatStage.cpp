@@ -50,10 +50,12 @@ void restoreCoupledBooks(CoupledHeat& coupled, const fs::path& books,
 }
 
 /// The one bed heated when no compress stage saved any: the bed as the DEM left it, under the
-/// plate (which rests on the highest sphere when none was placed).
-SavedBed bedAsLeft(const RunContext& context) {
-    const Particles& particles = context.bed.particles;
-    double plate_z = plateHeight(context.bed.walls);
+/// plate (which rests on the highest sphere when none was placed). Under MPI the whole bed
+/// gathered in id order on every rank (collective).
+SavedBed bedAsLeft(RunContext& context) {
+    const DemSolver& whole = context.view.whole();
+    const Particles& particles = whole.particles();
+    double plate_z = plateHeight(whole.walls());
     if (!context.config.compress && !context.config.container.plate_z) {
         plate_z = 0.0;
         for (std::size_t i = 0; i < particles.localCount(); ++i) {
