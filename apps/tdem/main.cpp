@@ -82,6 +82,9 @@ int main(int argc, char** argv) {
     bench->add_option("--bed", bench_options.bed_file,
                       "bed cache, {N} = particle count (default tdem-bench-bed-{N}.csv)");
     bench->add_flag("--heat", bench_options.heat, "couple an explicit heat step every step");
+    bench->add_option("--gas", bench_options.gas,
+                      "with --heat: gas in the gaps (air or helium), the list reaching its cutoff "
+                      "(default: vacuum)");
     bench
         ->add_option("--skin", bench_options.skin,
                      "Verlet skin [m] (default: 0.01 diameters of the smallest sphere)")

@@ -611,13 +611,32 @@ void readGas(Section& s, GasConfig& c) {
     }
 }
 
-/// Gas conduction runs in the static heat stage; the coupled heat inside the contact pass has no
-/// gas path yet, so a case asking for both is refused rather than run in vacuum.
-void checkGas(const CaseConfig& c, const Section& gas) {
-    if (c.gas && c.heat && c.heat->coupled) {
-        gas.fail("name", "gas conduction runs in the static heat stage only: remove [gas] or set "
-                         "heat.coupled = false");
+/// Whether toml++'s error is the shorthand gas = "..." and a [gas] table in one file.
+bool gasGivenTwice(std::string_view description) {
+    return description.find("redefine existing") != std::string_view::npos &&
+           description.find("'gas'") != std::string_view::npos;
+}
+
+/// `gas = "air"` at the top of the file: the shorthand of [gas] name = "air" (every property the
+/// name's). A [gas] table beside it is a TOML redefinition (parseCaseString says so).
+void readGasShorthand(const toml::table& root, const std::string& file, CaseConfig& config) {
+    const toml::node* node = root.get("gas");
+    if (node == nullptr || node->is_table()) {
+        return;
     }
+    const std::optional<std::string> name = node->value<std::string>();
+    const std::optional<GasGap> gas = name ? namedGas(*name) : std::nullopt;
+    if (!gas) {
+        throw Error(
+            ErrorContext{file, static_cast<int>(node->source().begin.line), "gas"},
+            fmt::format("expected the name of a gas (\"{}\"), got {}; write e.g. gas = "
+                        "\"air\", or a [gas] table for other properties",
+                        fmt::join(gas_names, "\", \""),
+                        name ? fmt::format("\"{}\"", *name) : std::string(typeName(*node))));
+    }
+    config.gas.emplace();
+    config.gas->name = *name;
+    config.gas->properties = *gas;
 }
 
 void readOutput(Section& s, OutputConfig& c) {
@@ -762,7 +781,7 @@ CaseConfig parseTable(const toml::table& root, const std::string& file,
                                         : "a key outside any section; keys belong in a [section]." +
                                               sectionsWithKey(key.str(), ""));
         }
-        if (!node.is_table()) {
+        if (!node.is_table() && key.str() != "gas") { // gas = "air": readGasShorthand
             throw Error(ErrorContext{file, line, std::string(key.str())},
                         fmt::format("expected a table [{}], got {}", key.str(), typeName(node)));
         }
@@ -811,7 +830,7 @@ CaseConfig parseTable(const toml::table& root, const std::string& file,
         s->finish();
     }
     checkAcrossSections(config, container, particles, compress, heat);
-    checkGas(config, gas);
+    readGasShorthand(root, file, config);
     return config;
 }
 
@@ -883,7 +902,11 @@ CaseConfig parseCaseString(std::string_view toml_text, const std::string& source
         const auto& where = e.source().begin;
         throw Error(
             ErrorContext{source_name, static_cast<int>(where.line), ""},
-            fmt::format("TOML syntax error at column {}: {}", where.column, e.description()));
+            fmt::format("TOML syntax error at column {}: {}{}", where.column, e.description(),
+                        gasGivenTwice(e.description())
+                            ? "; give the gas once: gas = \"air\" at the top of the file or a "
+                              "[gas] table (with name = \"air\"), not both"
+                            : ""));
     }
     return parseTable(root, source_name, base_dir);
 }

@@ -17,11 +17,16 @@ Vec3 wallAnchor(const Wall& wall) noexcept {
 
 } // namespace
 
-void NeighborList::build(const Particles& particles, const Walls& walls_in, double skin) {
+void NeighborList::build(const Particles& particles, const Walls& walls_in, double skin,
+                         double reach) {
     if (!(skin > 0.0)) {
         throw Error("neighbour list: the skin must be positive");
     }
+    if (!(reach >= 0.0) || !std::isfinite(reach)) {
+        throw Error("neighbour list: the reach must be finite and >= 0");
+    }
     m_skin = skin;
+    m_reach = reach;
     buildPairs(particles);
     m_blocks.build(row_start, neighbor, m_block_size);
     releaseScratch();
@@ -67,11 +72,12 @@ void NeighborList::buildPairs(const Particles& particles) {
     for (const double r : particles.radius) {
         max_radius = std::max(max_radius, r);
     }
-    m_grid.build(particles.position, 2.0 * max_radius + m_skin);
+    // skin + 0.0 is skin exactly: without a reach the list is the vacuum one, bit for bit.
+    const double skin = m_skin + m_reach;
+    m_grid.build(particles.position, 2.0 * max_radius + skin);
 
     const auto& x = particles.position;
     const auto& radius = particles.radius;
-    const double skin = m_skin;
     auto is_neighbor = [&](std::uint32_t i, std::uint32_t j) {
         const double cutoff = radius[i] + radius[j] + skin;
         return j > i && norm2(x[i] - x[j]) < cutoff * cutoff;
@@ -218,7 +224,7 @@ void NeighborList::buildWalls(const Particles& particles, const Walls& walls_in)
         for (std::uint32_t p = 0; p < n; ++p) {
             const WallContactGeometry g =
                 walls_in.walls[w].contact(particles.position[p], particles.radius[p]);
-            if (g.overlap <= -m_skin) {
+            if (g.overlap <= -(m_skin + m_reach)) {
                 continue;
             }
             while (old_k < old_particle.size() && old_particle[old_k] < p) {

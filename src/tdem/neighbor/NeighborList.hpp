@@ -42,7 +42,10 @@ public:
     std::vector<TangentialHistory> history;
     std::vector<WallEntries> walls;
 
-    void build(const Particles& particles, const Walls& walls_in, double skin);
+    /// `reach` [m] >= 0 widens what is listed beyond the skin, without changing when the list
+    /// must be rebuilt: pairs with |x_i - x_j| < R_i + R_j + skin + reach and wall entries within
+    /// skin + reach (a gas's lens cutoff, which conducts across gaps: DemSolver::setListReach).
+    void build(const Particles& particles, const Walls& walls_in, double skin, double reach = 0.0);
     /// Records a step in which no particle moved farther than `max_step` [m] (the fastest one's
     /// |v| dt): the bound on every displacement since the build grows by that and the step's
     /// rounding.
@@ -73,6 +76,8 @@ public:
     }
     std::size_t builds() const noexcept { return m_builds; }
     double skin() const noexcept { return m_skin; }
+    /// The reach of the last build (0 for a list a checkpoint put back).
+    double reach() const noexcept { return m_reach; }
 
     /// What build() last used and needsRebuild() compares against. With the public arrays this is
     /// the list's whole state (the grid and the old arrays are scratch), so a checkpoint that
@@ -107,6 +112,7 @@ private:
     static constexpr double kRoundingPerStep = 0x1p-51;
 
     double m_skin = 0.0;
+    double m_reach = 0.0;
     std::size_t m_builds = 0;
     double m_moved = 0.0;
     double m_extent = 0.0;

@@ -19,6 +19,12 @@ ContactConduction::ContactConduction(const ConductanceSettings& settings,
     }
     m_pair.resize(m_materials * m_materials);
     m_wall.resize(m_materials);
+    for (const Material& m : materials) {
+        m_conductivity.push_back(m.conductivity);
+    }
+    if (settings.gas) {
+        m_gas.emplace(*settings.gas);
+    }
     std::visit(
         [&](const auto& law) {
             // r(kappa, a) = c / (kappa a) for every law: the resistance at a = 1 m is c / kappa,

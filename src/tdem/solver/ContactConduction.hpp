@@ -5,6 +5,7 @@
 #include "tdem/thermal/ConductanceGraph.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <utility>
 #include <vector>
@@ -23,6 +24,11 @@ namespace tdem {
 /// (PairBlocks; so temperatures do not depend on the thread count either). It relies on every law's
 /// half-resistance being c / (kappa a) (all four are): then k = g_ij a with g_ij = 1 / (r_i(1) +
 /// r_j(1)) computed once per material pair; the constructor checks it.
+///
+/// With a gas (ConductanceSettings::gas) each listed pair and isothermal wall entry also conducts
+/// through the gas lens, touching or not, as in ConductanceGraph (GasConductance): the pair loop
+/// adds the lens to the solid conductance of each entry, and the solver's list reaches the lens
+/// cutoff (DemSolver::enableConduction sets its reach from listReach()).
 class ContactConduction {
 public:
     /// `walls[w]` is wall w's thermal boundary (indexed like Walls::walls); every_n_steps >= 1.
@@ -39,6 +45,16 @@ public:
     double wallCoefficient(std::uint16_t m) const noexcept { return m_wall[m]; }
     const std::vector<WallThermalCondition>& walls() const noexcept { return m_walls; }
     std::uint64_t everyNSteps() const noexcept { return m_every; }
+    /// The gas lens, or null in vacuum.
+    const GasConductance* gas() const noexcept { return m_gas ? &*m_gas : nullptr; }
+    /// Conductivity of material m [W/(m K)] (the gas lens's solid columns).
+    double conductivity(std::uint16_t m) const noexcept { return m_conductivity[m]; }
+    /// How far beyond contact a list must reach for spheres of radius at most `max_radius` [m]
+    /// to see every gas gap: cutoff * max_radius (the lens ends at cutoff * min(R_i, R_j)); 0 in
+    /// vacuum.
+    double listReach(double max_radius) const noexcept {
+        return m_gas ? m_gas->cutoff * max_radius : 0.0;
+    }
 
     /// The heat books since conduction was enabled (HeatBalance's meaning).
     const HeatBalance& balance() const noexcept { return m_balance; }
@@ -52,6 +68,8 @@ private:
     std::size_t m_materials;
     std::vector<double> m_pair;
     std::vector<double> m_wall;
+    std::vector<double> m_conductivity;
+    std::optional<GasConductance> m_gas;
     std::vector<WallThermalCondition> m_walls;
     std::uint64_t m_every;
     HeatBalance m_balance;

@@ -106,7 +106,22 @@ void DemSolver::rebuildNeighbors() {
         m_exchange->restoreHistories(m_particles, m_neighbors);
         return;
     }
-    m_neighbors.build(m_particles, m_walls, skin);
+    m_neighbors.build(m_particles, m_walls, skin, m_list_reach);
+    m_reach_pending = false;
+}
+
+void DemSolver::setListReach(double reach) {
+    if (!(reach >= 0.0) || !std::isfinite(reach)) {
+        throw Error(fmt::format("DEM: the list's reach must be finite and >= 0, not {}", reach));
+    }
+    if (m_exchange != nullptr && reach > 0.0) {
+        throw Error("DEM: a list reaching past the skin (gas gaps) is not distributed over MPI "
+                    "ranks yet; run the heat stage on one rank");
+    }
+    if (reach != m_list_reach) {
+        m_list_reach = reach;
+        m_reach_pending = true;
+    }
 }
 
 namespace {
@@ -301,6 +316,23 @@ addChunkByRows(const Chunk& chunk, BlockSums& sums, const double* __restrict tem
     }
 }
 
+/// The gas lens of each of a chunk's entries (touching or not) added to the solid conductance
+/// the pair loop wrote: ConductanceGraph's gas term, with the gap as it computes it.
+void addGasLens(const ContactConduction& conduction, const Particles& p,
+                const std::uint32_t* __restrict owner, const std::uint32_t* __restrict neighbor,
+                std::uint32_t count, double* __restrict conductance) noexcept {
+    const GasConductance& gas = *conduction.gas();
+    for (std::uint32_t c = 0; c < count; ++c) {
+        const std::uint32_t i = owner[c];
+        const std::uint32_t j = neighbor[c];
+        const double ri = p.radius[i];
+        const double rj = p.radius[j];
+        const double overlap = ri + rj - norm(p.position[i] - p.position[j]);
+        conductance[c] += gas.pair(ri, rj, conduction.conductivity(p.material[i]),
+                                   conduction.conductivity(p.material[j]), -overlap);
+    }
+}
+
 } // namespace
 
 void DemSolver::sortParticles() {
@@ -387,7 +419,7 @@ void DemSolver::step() {
     m_time += dt;
     ++m_steps;
     m_neighbors.addStep(std::sqrt(max_speed2) * dt);
-    bool rebuild = m_neighbors.needsRebuild(m_particles.size(), m_walls);
+    bool rebuild = m_reach_pending || m_neighbors.needsRebuild(m_particles.size(), m_walls);
     if (m_exchange != nullptr) {
         // All ranks rebuild together when any must: each bounds its own particles' moves, so a
         // pair of a local particle and a ghost stays covered (each moved < skin/2).
@@ -421,6 +453,12 @@ void DemSolver::enableConduction(ContactConduction conduction) {
                                 conduction.materialCount(), m_materials.size()));
     }
     m_conduction.emplace(std::move(conduction));
+    if (m_conduction->gas() != nullptr) {
+        const auto& r = m_particles.radius;
+        const auto largest = std::max_element(r.begin(), r.begin() + m_particles.localCount());
+        setListReach(m_conduction->listReach(
+            largest == r.begin() + m_particles.localCount() ? 0.0 : *largest));
+    }
 }
 
 void DemSolver::forcePass(bool kick, bool heat) {
@@ -660,6 +698,11 @@ void DemSolver::pairBlock(std::size_t b) noexcept {
             }
         }
         pairForces(arrays, conduction, m_table, dt, e0, count, m_one_material);
+        if constexpr (kHeat) {
+            if (m_conduction->gas() != nullptr) {
+                addGasLens(*m_conduction, p, chunk_owner, neighbor + e0, count, chunk_conductance);
+            }
+        }
         const Chunk chunk{e0,
                           count,
                           chunk_owner,
@@ -732,6 +775,12 @@ void DemSolver::finishBlock(std::size_t b, bool kick, double& heat_ratio) noexce
         const auto last = std::lower_bound(first, entries.particle.end(), end);
         const WallThermalCondition condition =
             kHeat ? m_conduction->walls()[w] : WallThermalCondition::adiabatic();
+        // The gas lens of an isothermal wall, touching or not (ContactConduction); null in vacuum.
+        const GasConductance* wall_gas =
+            kHeat && condition.isothermal ? m_conduction->gas() : nullptr;
+        const auto gas_wall = [&](std::uint32_t i, double ri, double overlap) noexcept {
+            return wall_gas->wall(ri, m_conduction->conductivity(p.material[i]), -overlap);
+        };
         Vec3 block_force;
         double block_heat = 0.0;
         // The shape's contact geometry, dispatched once per wall and block.
@@ -744,6 +793,16 @@ void DemSolver::finishBlock(std::size_t b, bool kick, double& heat_ratio) noexce
                     const WallContactGeometry g = wallContact(shape, p.position[i], ri);
                     if (g.overlap <= 0.0) {
                         entries.history[k] = TangentialHistory{};
+                        if constexpr (kHeat) {
+                            if (wall_gas != nullptr) {
+                                const double k_gas = gas_wall(i, ri, g.overlap);
+                                const double flow =
+                                    k_gas * (condition.temperature - temperature[i]);
+                                conductance_out[i] += static_cast<float>(k_gas);
+                                heat_out[i] += flow;
+                                block_heat += flow;
+                            }
+                        }
                         continue;
                     }
                     const ContactKinematics kin{g.normal, g.overlap,
@@ -762,7 +821,8 @@ void DemSolver::finishBlock(std::size_t b, bool kick, double& heat_ratio) noexce
                             // A wall is a body of infinite radius: R* = R_i.
                             const double k_wall =
                                 m_conduction->wallCoefficient(p.material[i]) *
-                                std::sqrt(m_conduction->radiusFactor() * ri * g.overlap);
+                                    std::sqrt(m_conduction->radiusFactor() * ri * g.overlap) +
+                                (wall_gas != nullptr ? gas_wall(i, ri, g.overlap) : 0.0);
                             const double flow = k_wall * (condition.temperature - temperature[i]);
                             conductance_out[i] += static_cast<float>(k_wall);
                             heat_out[i] += flow;
@@ -819,17 +879,19 @@ namespace {
 
 /// Calls pair(i, j, entry, overlap, normal from j to i) for every touching pair of the list and
 /// wall(w, entry, i, geometry) for every touching wall contact, in PairContacts/WallContacts
-/// order.
+/// order; with `gap_reach` > 0 also for those less than gap_reach * min(R_i, R_j) (a wall:
+/// gap_reach * R_i) apart (DemSolver::contacts).
 template <class Pair, class WallContact>
 void forEachTouching(const Particles& p, const NeighborList& list, const Walls& walls,
-                     const Pair& pair, const WallContact& wall) {
+                     const Pair& pair, const WallContact& wall, double gap_reach = 0.0) {
     for (std::uint32_t i = 0; i + 1 < list.row_start.size(); ++i) {
         for (std::uint32_t e = list.row_start[i]; e < list.row_start[i + 1]; ++e) {
             const std::uint32_t j = list.neighbor[e];
             const Vec3 d = p.position[i] - p.position[j];
             const double distance = norm(d);
             const double overlap = p.radius[i] + p.radius[j] - distance;
-            if (overlap > 0.0) {
+            // -(0.0 * r) is -0.0: without a reach the test is overlap > 0.
+            if (overlap > -(gap_reach * std::min(p.radius[i], p.radius[j]))) {
                 pair(i, j, e, overlap, d / distance);
             }
         }
@@ -839,7 +901,7 @@ void forEachTouching(const Particles& p, const NeighborList& list, const Walls& 
         for (std::size_t k = 0; k < entries.particle.size(); ++k) {
             const std::uint32_t i = entries.particle[k];
             const WallContactGeometry g = walls.walls[w].contact(p.position[i], p.radius[i]);
-            if (g.overlap > 0.0) {
+            if (g.overlap > -(gap_reach * p.radius[i])) {
                 wall(w, k, i, g);
             }
         }
@@ -848,7 +910,7 @@ void forEachTouching(const Particles& p, const NeighborList& list, const Walls& 
 
 } // namespace
 
-void DemSolver::contacts(PairContacts& pairs, WallContacts& wall_contacts) const {
+void DemSolver::contacts(PairContacts& pairs, WallContacts& wall_contacts, double gap_reach) const {
     pairs.clear();
     wall_contacts.clear();
     forEachTouching(
@@ -858,7 +920,8 @@ void DemSolver::contacts(PairContacts& pairs, WallContacts& wall_contacts) const
         },
         [&](std::size_t w, std::size_t, std::uint32_t i, const WallContactGeometry& g) {
             wall_contacts.push(i, static_cast<std::uint16_t>(w), g.overlap, g.normal);
-        });
+        },
+        gap_reach);
 }
 
 void DemSolver::contactForces(PairContacts& pairs, std::vector<Vec3>& pair_force,

@@ -130,8 +130,11 @@ public:
     const std::vector<Material>& materials() const noexcept { return m_materials; }
     const ContactTable& contactTable() const noexcept { return m_table; }
 
-    /// The touching contacts of the current state, in PairContacts/WallContacts order.
-    void contacts(PairContacts& pairs, WallContacts& wall_contacts) const;
+    /// The touching contacts of the current state, in PairContacts/WallContacts order. With
+    /// `gap_reach` > 0 [-] also the listed pairs whose surfaces are less than gap_reach *
+    /// min(R_i, R_j) apart and wall entries less than gap_reach * R_i away, with overlap = -gap
+    /// (as findContacts' reach; the list must reach them: setListReach).
+    void contacts(PairContacts& pairs, WallContacts& wall_contacts, double gap_reach = 0.0) const;
     /// The same contacts with the force of each on its particle i [N] (a pair's j feels minus
     /// it; a wall contact's particle is i): Hertz-Mindlin at the current state with the
     /// tangential springs as they are (no slip added), for stresses of a saved bed. Not used by
@@ -158,8 +161,19 @@ public:
     void refresh();
 
     /// Conducts heat through the contacts inside the contact pass from the next step on (see
-    /// ContactConduction; `conduction` was made for this solver's materials and walls).
+    /// ContactConduction; `conduction` was made for this solver's materials and walls). With a
+    /// gas, the list's reach becomes conduction.listReach() of the largest sphere.
     void enableConduction(ContactConduction conduction);
+    /// Lists from the next step on also the pairs and wall entries up to `reach` [m] beyond the
+    /// skin (NeighborList::build), for heat across gas gaps; 0 (the default): the touching
+    /// contacts' list. The first step after a change rebuilds the list. Refused on a rank of a
+    /// distributed run (its ghost layer is the skin's).
+    void setListReach(double reach);
+    double listReach() const noexcept { return m_list_reach; }
+    /// Says that the list put back from a checkpoint (restoreState) was built with the reach set
+    /// now, so the rebuild setListReach asked for is not needed (the run continues bit for bit).
+    void listReachRestored() noexcept { m_reach_pending = false; }
+
     /// The conduction enabled, with its heat books; null when none.
     const ContactConduction* conduction() const noexcept {
         return m_conduction ? &*m_conduction : nullptr;
@@ -237,6 +251,8 @@ private:
     // the wall's total is their sum in block order, fixed whatever the thread count.
     std::vector<Vec3> m_block_wall_force;
     std::optional<ContactConduction> m_conduction;
+    double m_list_reach = 0.0;               ///< setListReach
+    bool m_reach_pending = false;            ///< the list lacks m_list_reach until the next rebuild
     std::vector<double> m_cross_conductance; ///< per cross slot [W/K]
     /// Per particle, sum_j k_ij [W/K], only for the stability check (dt sum_j k_ij / C_i <= 1):
     /// single precision (7 digits) is plenty there and saves 4 bytes per particle.

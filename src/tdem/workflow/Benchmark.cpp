@@ -60,7 +60,7 @@ std::uint64_t stateChecksum(const Particles& p) {
 
 /// The explicit heat step coupled to every DEM step, in the contact pass: bottom wall hot, the
 /// rest adiabatic, so heat flows through the contacts that exist at that step.
-void enableBenchHeat(DemSolver& solver) {
+void enableBenchHeat(DemSolver& solver, const std::string& gas) {
     const Walls& walls = solver.walls();
     std::vector<WallThermalCondition> conditions(walls.size(), WallThermalCondition::adiabatic());
     if (const auto bottom = walls.find("bottom")) {
@@ -68,8 +68,16 @@ void enableBenchHeat(DemSolver& solver) {
     }
     Particles& p = solver.particles();
     std::fill(p.temperature.begin(), p.temperature.end(), 293.0);
+    ConductanceSettings conductance;
+    if (!gas.empty()) {
+        conductance.gas = namedGas(gas);
+        if (!conductance.gas) {
+            throw Error(fmt::format("bench: --gas \"{}\" is no gas of tdem's; use one of {}", gas,
+                                    fmt::join(gas_names, ", ")));
+        }
+    }
     solver.enableConduction(
-        ContactConduction(ConductanceSettings{}, solver.materials(), std::move(conditions), 1));
+        ContactConduction(conductance, solver.materials(), std::move(conditions), 1));
 }
 
 struct Repeat {
@@ -96,7 +104,7 @@ Repeat runOnce(const DenseBed& bed, double dt, const BenchmarkOptions& options) 
     }
     DemSolver solver(p, walls, materials, settings);
     if (heat) {
-        enableBenchHeat(solver);
+        enableBenchHeat(solver, options.gas);
     }
     const std::size_t builds_before = solver.neighbors().builds();
     const auto start = std::chrono::steady_clock::now();
@@ -139,9 +147,9 @@ std::vector<int> threadCounts(const BenchmarkOptions& options) {
 
 std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::FILE* out) {
     if (options.particles.empty() || options.steps == 0 || options.repeats < 1 ||
-        options.materials < 1) {
+        options.materials < 1 || (!options.gas.empty() && !options.heat)) {
         throw Error("bench: needs at least one particle count, one step, one repeat and one "
-                    "material");
+                    "material, and --gas needs --heat");
     }
     if (options.particles.size() > 1 && options.bed_file.find("{N}") == std::string::npos) {
         throw Error(fmt::format("bench: with several particle counts the bed file '{}' must "
@@ -165,7 +173,10 @@ std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::
                    "dt = {:.6e} s, {} steps, median of {}{}{}\n",
                    path, bed.particles.size(), s.height, s.solid_fraction, s.contacts_per_particle,
                    s.wall_contacts_per_particle, s.steps, s.seconds, dt, options.steps,
-                   options.repeats, options.heat ? ", explicit heat step every step" : "",
+                   options.repeats,
+                   options.heat ? fmt::format(", explicit heat step every step{}",
+                                              options.gas.empty() ? "" : ", gas " + options.gas)
+                                : "",
                    options.materials > 1
                        ? fmt::format(", {} copies of the material in turn", options.materials)
                        : "");

@@ -22,6 +22,9 @@ struct BenchmarkOptions {
     /// Couples an explicit heat step every DEM step, inside the contact pass (ContactConduction:
     /// bottom wall isothermal, the other walls adiabatic).
     bool heat = false;
+    /// With `heat`: the gas in the gaps (a name of gas_names; thermal/GasGap.hpp), its lens
+    /// conducting beside the contacts and the list reaching its cutoff; empty: vacuum.
+    std::string gas;
     /// Verlet skin [m]; 0: the solver's default (0.01 diameters of the smallest sphere).
     double skin = 0.0;
     /// The spheres take this many copies of the bed's material in turn: from 2, the contact

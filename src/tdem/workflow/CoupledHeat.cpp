@@ -9,10 +9,31 @@
 
 namespace tdem {
 
+namespace {
+
+/// The heat stage's settings with the case's gas, if any, in the gaps.
+HeatSettings coupledSettings(const CaseConfig& config) {
+    HeatSettings settings = heatSettings(*config.heat);
+    if (config.gas) {
+        settings.conductance.gas = config.gas->properties;
+    }
+    return settings;
+}
+
+double largestRadius(const Particles& particles) {
+    double largest = 0.0;
+    for (std::size_t i = 0; i < particles.localCount(); ++i) {
+        largest = std::max(largest, particles.radius[i]);
+    }
+    return largest;
+}
+
+} // namespace
+
 CoupledHeat::CoupledHeat(const CaseConfig& config, DemSolver& solver)
     : m_solver(solver), m_particles(solver.particles()),
       m_every(static_cast<std::uint64_t>(config.heat->every_n_steps)),
-      m_heat(heatSettings(*config.heat)) {
+      m_heat(coupledSettings(config)) {
     const Walls& walls = solver.walls();
     const auto bottom = walls.find("bottom");
     const auto plate = walls.find("plate");
@@ -32,6 +53,10 @@ CoupledHeat::CoupledHeat(const CaseConfig& config, DemSolver& solver)
         // Explicit steps run inside the contact pass: no contact list or graph per heat step.
         solver.enableConduction(ContactConduction(m_heat.settings().conductance, solver.materials(),
                                                   m_conditions, m_every));
+    } else if (config.gas) {
+        // Each heat step's network takes the pairs within the lens cutoff from the list.
+        m_gap_reach = config.gas->properties.cutoff;
+        solver.setListReach(m_gap_reach * largestRadius(m_particles));
     }
 }
 
@@ -45,7 +70,7 @@ void CoupledHeat::afterStep() {
         return;
     }
     if (!m_solver.conduction()) {
-        m_solver.contacts(m_pairs, m_wall_contacts);
+        m_solver.contacts(m_pairs, m_wall_contacts, m_gap_reach);
         m_graph.build(m_particles, m_solver.materials(), m_pairs, m_wall_contacts, m_conditions,
                       m_heat.settings().conductance);
         m_heat.step(m_particles, m_graph, static_cast<double>(m_every) * m_solver.dt());
@@ -86,6 +111,9 @@ std::vector<std::pair<std::string, double>> CoupledHeat::checkpointValues() cons
     }
     for (std::size_t w = 0; w < b.wall_heat_flow.size(); ++w) {
         values.emplace_back(fmt::format("coupled_wall_heat_flow_{}", w), b.wall_heat_flow[w]);
+    }
+    if (m_solver.listReach() > 0.0) {
+        values.emplace_back("coupled_list_reach", m_solver.listReach());
     }
     return values;
 }
@@ -130,6 +158,10 @@ bool CoupledHeat::restore(const CheckpointHeader& header, const CsvTable& books)
         rows.addRow(row);
     }
 
+    // The list put back was built with the reach the gas asks for: no rebuild to add it.
+    if (header.progressValue("coupled_list_reach") == std::optional(m_solver.listReach())) {
+        m_solver.listReachRestored();
+    }
     const double stored_start = value("coupled_stored_start");
     m_heat_steps = static_cast<std::uint64_t>(*heat_steps);
     m_stored_start = stored_start;

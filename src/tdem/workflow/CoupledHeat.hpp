@@ -21,7 +21,9 @@ namespace tdem {
 /// go) and temperatures advance by every_n_steps * dt. Bottom wall and plate are isothermal, the
 /// side adiabatic, as in the static heat stage. Attach with DemSolver::setAfterStep. With the
 /// explicit solver the heat steps run inside the DEM's contact pass (ContactConduction); with
-/// the implicit ones each heat step builds the network from the contacts and solves it.
+/// the implicit ones each heat step builds the network from the contacts and solves it. With a
+/// [gas] the list reaches the lens cutoff and pairs apart conduct through the gas too
+/// (ContactConduction, ConductanceGraph).
 class CoupledHeat {
 public:
     CoupledHeat(const CaseConfig& config, DemSolver& solver);
@@ -47,6 +49,8 @@ private:
     DemSolver& m_solver;
     Particles& m_particles;
     std::uint64_t m_every;
+    /// Gas cutoff of the implicit path's contacts (DemSolver::contacts); 0 in vacuum.
+    double m_gap_reach = 0.0;
     std::vector<WallThermalCondition> m_conditions;
     HeatSolver m_heat;
     ConductanceGraph m_graph;

@@ -3,6 +3,7 @@
 #include "../ErrorMessage.hpp"
 #include "tdem/io/CaseFile.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <string>
 
@@ -32,6 +33,20 @@ TEST(GasSection, AbsentIsVacuumAndANameGivesItsProperties) {
     EXPECT_EQ(helium.gas->properties.heat_capacity_ratio, 5.0 / 3.0);
     EXPECT_EQ(helium.gas->properties.prandtl, 0.67);
     EXPECT_EQ(helium.gas->properties.pressure, 2000.0); // the key over the name's value
+}
+
+TEST(GasSection, TheTopLevelShorthandIsTheNamedSection) {
+    for (const char* name : {"air", "helium"}) {
+        const CaseConfig shorthand = parseCaseString(fmt::format("gas = \"{}\"\n", name));
+        const CaseConfig table = parseCaseString(fmt::format("[gas]\nname = \"{}\"\n", name));
+        ASSERT_TRUE(shorthand.gas.has_value());
+        EXPECT_EQ(shorthand.gas->name, name);
+        EXPECT_EQ(toToml(shorthand), toToml(table)); // every property the name's
+    }
+    // With heat in the contact pass too (the coupled DEM pass conducts across gaps).
+    const CaseConfig coupled = parseCaseString("gas = \"air\"\n[heat]\ncoupled = true\n");
+    EXPECT_TRUE(coupled.gas.has_value());
+    EXPECT_TRUE(coupled.heat->coupled);
 }
 
 TEST(GasSection, WrittenFormReadsBackExactly) {
@@ -66,8 +81,10 @@ TEST(GasSection, BadValuesAreRefusedWithTheKeyAndTheRange) {
              {"[gas]\ncutoff = 2\n", {"gas.cutoff", "in (0, 1]"}},
              {"[gas]\npresure = 10\n", {"gas.presure", "did you mean 'pressure'"}},
              {"[gas]\ntemperature = \"hot\"\n", {"gas.temperature", "expected a number"}},
-             {"[heat]\ncoupled = true\n[gas]\nname = \"air\"\n",
-              {"gas.name", "static heat stage only", "heat.coupled = false"}},
+             {"gas = \"argon\"\n", {"case.toml:1", "gas", "\"air\", \"helium\"", "\"argon\""}},
+             {"gas = 1.5\n", {"case.toml:1", "gas", "a [gas] table"}},
+             {"gas = \"air\"\n[gas]\npressure = 10\n",
+              {"case.toml", "give the gas once", "not both"}},
          }) {
         const std::string message =
             test::messageOf([&] { parseCaseString(row.text, "case.toml"); });
