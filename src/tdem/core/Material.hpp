@@ -14,6 +14,9 @@ struct Material {
     double friction = 0.3;          ///< mu, Coulomb sliding friction [-]
     double conductivity = 205.0;    ///< kappa [W/(m K)]
     double heat_capacity = 900.0;   ///< c_p, specific heat [J/(kg K)]
+    /// Total hemispherical emissivity [-], in [0, 1]: 0 (the default) radiates nothing
+    /// (thermal/Radiation.hpp).
+    double emissivity = 0.0;
 
     double shearModulus() const noexcept { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
 };

@@ -309,7 +309,7 @@ struct MaterialKey {
     bool (*valid)(double);
     std::string_view expected;
 };
-constexpr std::array<MaterialKey, 7> material_keys{{
+constexpr std::array<MaterialKey, 8> material_keys{{
     {"density", &Material::density, [](double v) { return v > 0.0; }, "a density > 0 [kg/m^3]"},
     {"youngs_modulus", &Material::youngs_modulus, [](double v) { return v > 0.0; },
      "a Young's modulus > 0 [Pa]"},
@@ -323,6 +323,8 @@ constexpr std::array<MaterialKey, 7> material_keys{{
      "a conductivity > 0 [W/(m K)]"},
     {"heat_capacity", &Material::heat_capacity, [](double v) { return v > 0.0; },
      "a specific heat > 0 [J/(kg K)]"},
+    {"emissivity", &Material::emissivity, [](double v) { return v >= 0.0 && v <= 1.0; },
+     "an emissivity in [0, 1] (0: no radiation)"},
 }};
 
 void readMaterial(Section& s, Material& m) {
@@ -611,6 +613,22 @@ void readGas(Section& s, GasConfig& c) {
     }
 }
 
+/// Radiation (material.emissivity > 0) runs in the static heat stage; the contact pass of coupled
+/// heat has no radiation path, so a case asking for both is refused rather than run without it.
+void checkRadiation(const CaseConfig& c, const Section& material, const Section& wall_material) {
+    if (!c.heat || !c.heat->coupled) {
+        return;
+    }
+    const std::string message = "radiation runs in the static heat stage only: set emissivity = 0 "
+                                "(or leave it out) or heat.coupled = false";
+    if (c.material.emissivity > 0.0) {
+        material.fail("emissivity", message);
+    }
+    if (c.wall_material && c.wall_material->emissivity > 0.0) {
+        wall_material.fail("emissivity", message);
+    }
+}
+
 /// Whether toml++'s error is the shorthand gas = "..." and a [gas] table in one file.
 bool gasGivenTwice(std::string_view description) {
     return description.find("redefine existing") != std::string_view::npos &&
@@ -831,6 +849,7 @@ CaseConfig parseTable(const toml::table& root, const std::string& file,
     }
     checkAcrossSections(config, container, particles, compress, heat);
     readGasShorthand(root, file, config);
+    checkRadiation(config, material, wall_material);
     return config;
 }
 

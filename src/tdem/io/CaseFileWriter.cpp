@@ -68,6 +68,9 @@ public:
         number("friction", m.friction);
         number("conductivity", m.conductivity);
         number("heat_capacity", m.heat_capacity);
+        if (m.emissivity > 0.0) { // absent: no radiation, as before the key existed
+            number("emissivity", m.emissivity);
+        }
     }
     std::string text() && { return std::move(m_out); }
 

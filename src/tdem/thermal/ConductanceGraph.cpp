@@ -41,11 +41,19 @@ double solidPairConductance(const Law& law, double radius_factor, double ri, dou
     return 1.0 / (law.halfResistance(kappa_i, a) + law.halfResistance(kappa_j, a));
 }
 
+/// The paths beside the solid contact: the gas lens and radiation (either may be null).
+struct GapPaths {
+    const GasConductance* gas = nullptr;
+    const RadiationExchange* radiation = nullptr;
+
+    bool none() const noexcept { return gas == nullptr && radiation == nullptr; }
+};
+
 /// One pass over all pairs for one law: the only place a law is called per pair contact. Writes
-/// the conductances and returns whether any differs from what was there. Without a gas (`gas`
-/// null) every pair touches and the pass is the solid law alone.
+/// the conductances and returns whether any differs from what was there. Without a gas or
+/// radiation every pair touches and the pass is the solid law alone.
 template <ConductanceLawType Law>
-bool pairConductances(const Law& law, double radius_factor, const GasConductance* gas,
+bool pairConductances(const Law& law, double radius_factor, GapPaths paths,
                       const Particles& particles, std::span<const Material> materials,
                       const PairContacts& pairs, std::vector<double>& conductance) {
     const std::int64_t count = static_cast<std::int64_t>(pairs.size());
@@ -59,16 +67,23 @@ bool pairConductances(const Law& law, double radius_factor, const GasConductance
         const double ri = particles.radius[i];
         const double rj = particles.radius[j];
         const double overlap = pairs.overlap[c];
-        const double kappa_i = materials[particles.material[i]].conductivity;
-        const double kappa_j = materials[particles.material[j]].conductivity;
+        const Material& mi = materials[particles.material[i]];
+        const Material& mj = materials[particles.material[j]];
+        const double kappa_i = mi.conductivity;
+        const double kappa_j = mj.conductivity;
         double k = 0.0;
-        if (gas == nullptr) {
+        if (paths.none()) {
             k = solidPairConductance(law, radius_factor, ri, rj, kappa_i, kappa_j, overlap);
         } else {
-            k = (overlap > 0.0
-                     ? solidPairConductance(law, radius_factor, ri, rj, kappa_i, kappa_j, overlap)
-                     : 0.0) +
-                gas->pair(ri, rj, kappa_i, kappa_j, -overlap);
+            k = overlap > 0.0
+                    ? solidPairConductance(law, radius_factor, ri, rj, kappa_i, kappa_j, overlap)
+                    : 0.0;
+            if (paths.gas != nullptr) {
+                k += paths.gas->pair(ri, rj, kappa_i, kappa_j, -overlap);
+            }
+            if (paths.radiation != nullptr) {
+                k += paths.radiation->pair(ri, rj, mi.emissivity, mj.emissivity, -overlap);
+            }
         }
         changed = changed || conductance[c] != k;
         conductance[c] = k;
@@ -77,17 +92,24 @@ bool pairConductances(const Law& law, double radius_factor, const GasConductance
 }
 
 template <ConductanceLawType Law>
-double wallConductance(const Law& law, double radius_factor, const GasConductance* gas,
-                       double radius, double conductivity, double overlap) noexcept {
+double wallConductance(const Law& law, double radius_factor, GapPaths paths, double radius,
+                       const Material& material, double overlap) noexcept {
     // A wall is a body of infinite radius: R* = R_i.
     const auto solid = [&] {
         const double a = std::sqrt(radius_factor * radius * std::max(overlap, 0.0));
-        return 1.0 / law.halfResistance(conductivity, a);
+        return 1.0 / law.halfResistance(material.conductivity, a);
     };
-    if (gas == nullptr) {
+    if (paths.none()) {
         return solid();
     }
-    return (overlap > 0.0 ? solid() : 0.0) + gas->wall(radius, conductivity, -overlap);
+    double k = overlap > 0.0 ? solid() : 0.0;
+    if (paths.gas != nullptr) {
+        k += paths.gas->wall(radius, material.conductivity, -overlap);
+    }
+    if (paths.radiation != nullptr) {
+        k += paths.radiation->wall(radius, material.emissivity, -overlap);
+    }
+    return k;
 }
 
 } // namespace
@@ -125,11 +147,12 @@ void ConductanceGraph::build(const Particles& particles, std::span<const Materia
         contactRadiusFactor(contactRadiusModelFor(settings.law, settings.contact_radius));
     const std::optional<GasConductance> gas_path =
         settings.gas ? std::optional<GasConductance>(*settings.gas) : std::nullopt;
-    const GasConductance* gas = gas_path ? &*gas_path : nullptr;
+    const GapPaths paths{gas_path ? &*gas_path : nullptr,
+                         settings.radiation ? &*settings.radiation : nullptr};
     std::visit(
         [&](const auto& law) {
-            values_changed = pairConductances(law, radius_factor, gas, particles, materials, pairs,
-                                              m_pair_conductance) ||
+            values_changed = pairConductances(law, radius_factor, paths, particles, materials,
+                                              pairs, m_pair_conductance) ||
                              values_changed;
 
             // Wall links are few (a wall layer); a serial pass keeps them in contact order.
@@ -149,9 +172,9 @@ void ConductanceGraph::build(const Particles& particles, std::span<const Materia
                 if (!wall_conditions[w].isothermal) {
                     continue;
                 }
-                const double k = wallConductance(law, radius_factor, gas, particles.radius[p],
-                                                 materials[particles.material[p]].conductivity,
-                                                 wall_contacts.overlap[c]);
+                const double k =
+                    wallConductance(law, radius_factor, paths, particles.radius[p],
+                                    materials[particles.material[p]], wall_contacts.overlap[c]);
                 if (l == m_wall_particle.size()) {
                     m_wall_particle.push_back(p);
                     m_wall_index.push_back(w);

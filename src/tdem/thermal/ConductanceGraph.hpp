@@ -6,6 +6,7 @@
 #include "tdem/thermal/ConductanceLaw.hpp"
 #include "tdem/thermal/ContactRadius.hpp"
 #include "tdem/thermal/GasGap.hpp"
+#include "tdem/thermal/Radiation.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -35,16 +36,28 @@ struct ConductanceSettings {
     std::optional<ContactRadiusModel> contact_radius;
     /// The gas in the gaps (GasGap.hpp); nothing: vacuum, solid contacts only.
     std::optional<GasGap> gas = std::nullopt;
+    /// Radiation between neighbours and to isothermal walls, linearised (Radiation.hpp), for the
+    /// spheres whose material has an emissivity > 0; nothing: none.
+    std::optional<RadiationExchange> radiation = std::nullopt;
 };
+
+/// How far apart [-, of the smaller radius] the pairs and wall contacts given to
+/// ConductanceGraph::build must reach (findContacts' reach): the gas's cutoff, radiation's reach,
+/// whichever is larger; 0 (touching only) with neither.
+inline double linkReach(const ConductanceSettings& settings) noexcept {
+    return std::max(settings.gas ? settings.gas->cutoff : 0.0,
+                    settings.radiation ? RadiationExchange::reach : 0.0);
+}
 
 /// The heat conduction network of a configuration: one link per touching pair (k_ij =
 /// 1/(r_i + r_j)) and one per contact with an isothermal wall (k_iw = 1/r_i); adiabatic wall
 /// contacts are left out. With a gas (ConductanceSettings::gas) a link also carries the gas lens
-/// in parallel (GasConductance), and the pairs and wall contacts given may include ones that do
-/// not touch (overlap <= 0: findContacts with the gas's cutoff as reach), which conduct through
-/// the gas only. Links are numbered pairs first (in PairContacts order), then wall links
-/// (in WallContacts order). A link's flux is the heat flow [W] into its first particle: for pair
-/// l, k_l (T_j - T_i), counted + for i and - for j; for a wall link, k_l (T_w - T_p).
+/// in parallel (GasConductance), and with radiation the linearised exchange (RadiationExchange);
+/// the pairs and wall contacts given may then include ones that do not touch (overlap <= 0:
+/// findContacts with linkReach() as reach), which conduct through the gas and radiate only. Links
+/// are numbered pairs first (in PairContacts order), then wall links (in WallContacts order). A
+/// link's flux is the heat flow [W] into its first particle: for pair l, k_l (T_j - T_i), counted +
+/// for i and - for j; for a wall link, k_l (T_w - T_p).
 ///
 /// A CSR incidence list gives each particle its links in a fixed order (pairs by link number, then
 /// wall links), so per-particle sums are gathered without atomics and do not depend on the thread

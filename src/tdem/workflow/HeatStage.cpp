@@ -342,6 +342,19 @@ void requireWallPath(const CaseConfig& config, const ConductanceGraph& graph, co
                     path.touching_first, path.touching_second, path.connected, bed_top));
 }
 
+/// Radiation when a material of the case has an emissivity: linearised about the mean of the
+/// walls' temperatures (Radiation.hpp), the walls with the wall material's emissivity.
+std::optional<RadiationExchange> radiationExchange(const CaseConfig& config) {
+    const double wall_emissivity = config.wall_material.value_or(config.material).emissivity;
+    if (!(config.material.emissivity > 0.0) && !(wall_emissivity > 0.0)) {
+        return std::nullopt;
+    }
+    RadiationExchange radiation;
+    radiation.temperature = 0.5 * (config.heat->bottom_temperature + config.heat->top_temperature);
+    radiation.wall_emissivity = wall_emissivity;
+    return radiation;
+}
+
 } // namespace
 
 Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
@@ -360,11 +373,11 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
     if (config.gas) {
         settings.conductance.gas = config.gas->properties;
     }
+    settings.conductance.radiation = radiationExchange(config);
     PairContacts pairs;
     WallContacts wall_contacts;
-    // With a gas the links reach the lens cutoff; in vacuum they are the touching contacts.
-    findContacts(bed, walls, pairs, wall_contacts,
-                 config.gas ? config.gas->properties.cutoff : 0.0);
+    // With a gas or radiation the links reach past contact; in vacuum they are the touching ones.
+    findContacts(bed, walls, pairs, wall_contacts, linkReach(settings.conductance));
     std::vector<WallThermalCondition> conditions(walls.size(), WallThermalCondition::adiabatic());
     conditions[*walls.find("bottom")] = WallThermalCondition::fixed(heat.bottom_temperature);
     conditions[*walls.find("plate")] = WallThermalCondition::fixed(heat.top_temperature);
@@ -398,6 +411,9 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
     if (config.gas) {
         summary["gas"] = config.gas->name;
         summary["gas_links"] = pairs.size(); // touching or not, within the lens cutoff
+    }
+    if (settings.conductance.radiation) {
+        summary["radiation_temperature"] = settings.conductance.radiation->temperature;
     }
     summary["bed_height"] = length;
     summary["steady_heat_flow_bottom"] = steady.wall_heat_flow[bottom];

@@ -85,6 +85,14 @@ TEST(EnergyBalance, GasGapConductionClosesToRoundOff) {
     checkBalance(HeatMethod::backward_euler, 40.0, 40, helium);
 }
 
+TEST(EnergyBalance, RadiationWithGasClosesToRoundOff) {
+    ConductanceSettings hot; // docs/models.md, "Radiation": linearised at 1000 K
+    hot.gas = *namedGas("helium");
+    hot.radiation = RadiationExchange{1000.0, 0.6};
+    checkBalance(HeatMethod::explicit_euler, 0.9, 300, hot);
+    checkBalance(HeatMethod::crank_nicolson, 40.0, 40, hot);
+}
+
 TEST(EnergyBalance, SteadyWallFlowsBalanceTheSources) {
     test::Bed bed = bedWithSources();
     const SteadyState steady = solveSteadyState(bed.particles, bed.graph);

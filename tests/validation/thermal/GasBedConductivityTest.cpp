@@ -56,10 +56,7 @@ BulkConduction bulkConduction(const GasGap& gas) {
     bed.particles = made.particles;
     bed.materials = {test::material(1.0, 800.0)};
     bed.materials[0].youngs_modulus = made.materials[0].youngs_modulus;
-    double top = 0.0;
-    for (std::size_t p = 0; p < bed.particles.size(); ++p) {
-        top = std::max(top, bed.particles.position[p].z + bed.particles.radius[p]);
-    }
+    const double top = test::topOf(bed.particles);
     const double bead_radius = bed.particles.radius[0];
     const double container = 8.0 * bead_radius;
     bed.walls = cylinderContainer(container, top);
@@ -71,39 +68,10 @@ BulkConduction bulkConduction(const GasGap& gas) {
     solveSteadyState(bed.particles, bed.graph);
 
     const double core = container - 2.0 * bead_radius;
-    const double low = 4.0 * bead_radius;
-    const double high = top - 4.0 * bead_radius;
-    const double mid = 0.5 * (low + high);
-    const auto in_core = [&](const Vec3& x) { return std::hypot(x.x, x.y) < core; };
-    // Heat flow up through the mid plane, over the links that cross it inside the core.
-    double flow = 0.0;
-    const auto first = bed.graph.pairFirst();
-    const auto second = bed.graph.pairSecond();
-    const auto k = bed.graph.pairConductance();
-    const Particles& p = bed.particles;
-    for (std::size_t l = 0; l < first.size(); ++l) {
-        const Vec3& xi = p.position[first[l]];
-        const Vec3& xj = p.position[second[l]];
-        if ((xi.z < mid) != (xj.z < mid) && in_core(0.5 * (xi + xj))) {
-            const double up = k[l] * (p.temperature[first[l]] - p.temperature[second[l]]);
-            flow += xi.z < mid ? up : -up;
-        }
-    }
-    // Least-squares slope of T(z) over the core's spheres between low and high.
-    double n = 0.0, sz = 0.0, st = 0.0, szz = 0.0, szt = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        const Vec3& x = p.position[i];
-        if (in_core(x) && x.z > low && x.z < high) {
-            n += 1.0;
-            sz += x.z;
-            st += p.temperature[i];
-            szz += x.z * x.z;
-            szt += x.z * p.temperature[i];
-        }
-    }
-    const double slope = (n * szt - sz * st) / (n * szz - sz * sz);
     BulkConduction result;
-    result.conductivity = -flow / (std::numbers::pi * core * core * slope);
+    result.conductivity =
+        test::coreConductivity(bed, core, 4.0 * bead_radius, top - 4.0 * bead_radius);
+    const Particles& p = bed.particles;
     // The same core: 2R in from the side, 4R from floor and plate.
     const BulkRegion region{2.0 * bead_radius, top - 2.0 * bead_radius, 0.0, 0.0,
                             container,         2.0 * bead_radius};

@@ -11,6 +11,7 @@
 #include "tdem/thermal/ConductanceGraph.hpp"
 #include "tdem/thermal/ConductanceLaw.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -49,9 +50,8 @@ struct Bed {
 
     void build(const ConductanceSettings& settings = {}) {
         particles.setDerived(materials);
-        // With a gas the links reach its lens cutoff (non-touching pairs conduct through it).
-        findContacts(particles, walls, pairs, wall_contacts,
-                     settings.gas ? settings.gas->cutoff : 0.0);
+        // With a gas or radiation the links reach past contact (pairs apart conduct through them).
+        findContacts(particles, walls, pairs, wall_contacts, linkReach(settings));
         graph.build(particles, materials, pairs, wall_contacts, conditions, settings);
     }
 };
@@ -76,6 +76,9 @@ inline Material material(double conductivity, double heat_capacity, double densi
 inline Bed randomBed(int nx, int ny, int nz, unsigned seed) {
     Bed bed;
     bed.materials = {material(205.0, 900.0), material(50.0, 500.0, 7800.0)};
+    // Used only where a test turns radiation on (ConductanceSettings::radiation).
+    bed.materials[0].emissivity = 0.8;
+    bed.materials[1].emissivity = 0.3;
     const double radius = 0.002;
     const double spacing = 2.0 * radius * 0.998;
     std::mt19937_64 rng(seed);
@@ -103,6 +106,49 @@ inline Bed randomBed(int nx, int ny, int nz, unsigned seed) {
     bed.conditions = {WallThermalCondition::fixed(500.0), WallThermalCondition::adiabatic(),
                       WallThermalCondition::fixed(300.0)};
     return bed;
+}
+
+/// The height of the highest sphere's top [m] (where a plate resting on the bed sits).
+inline double topOf(const Particles& particles) {
+    double top = 0.0;
+    for (std::size_t p = 0; p < particles.size(); ++p) {
+        top = std::max(top, particles.position[p].z + particles.radius[p]);
+    }
+    return top;
+}
+
+/// The conductivity [W/(m K)] of a solved bed's core (centres within `core` of the axis, between
+/// heights `low` and `high`): the heat flow up through the mid plane over the links that cross
+/// it inside the core, over the core's area and the least-squares slope of T(z) of its spheres.
+inline double coreConductivity(const Bed& bed, double core, double low, double high) {
+    const double mid = 0.5 * (low + high);
+    const auto in_core = [&](const Vec3& x) { return std::hypot(x.x, x.y) < core; };
+    double flow = 0.0;
+    const auto first = bed.graph.pairFirst();
+    const auto second = bed.graph.pairSecond();
+    const auto k = bed.graph.pairConductance();
+    const Particles& p = bed.particles;
+    for (std::size_t l = 0; l < first.size(); ++l) {
+        const Vec3& xi = p.position[first[l]];
+        const Vec3& xj = p.position[second[l]];
+        if ((xi.z < mid) != (xj.z < mid) && in_core(0.5 * (xi + xj))) {
+            const double up = k[l] * (p.temperature[first[l]] - p.temperature[second[l]]);
+            flow += xi.z < mid ? up : -up;
+        }
+    }
+    double n = 0.0, sz = 0.0, st = 0.0, szz = 0.0, szt = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const Vec3& x = p.position[i];
+        if (in_core(x) && x.z > low && x.z < high) {
+            n += 1.0;
+            sz += x.z;
+            st += p.temperature[i];
+            szz += x.z * x.z;
+            szt += x.z * p.temperature[i];
+        }
+    }
+    const double slope = (n * szt - sz * st) / (n * szz - sz * sz);
+    return -flow / (std::numbers::pi * core * core * slope);
 }
 
 } // namespace tdem::test
