@@ -327,7 +327,7 @@ struct MaterialKey {
     bool (*valid)(double);
     std::string_view expected;
 };
-constexpr std::array<MaterialKey, 7> material_keys{{
+constexpr std::array<MaterialKey, 8> material_keys{{
     {"density", &Material::density, [](double v) { return v > 0.0; }, "a density > 0 [kg/m^3]"},
     {"youngs_modulus", &Material::youngs_modulus, [](double v) { return v > 0.0; },
      "a Young's modulus > 0 [Pa]"},
@@ -341,6 +341,8 @@ constexpr std::array<MaterialKey, 7> material_keys{{
      "a conductivity > 0 [W/(m K)]"},
     {"heat_capacity", &Material::heat_capacity, [](double v) { return v > 0.0; },
      "a specific heat > 0 [J/(kg K)]"},
+    {"emissivity", &Material::emissivity, [](double v) { return v >= 0.0 && v <= 1.0; },
+     "an emissivity in [0, 1] (0: no radiation)"},
 }};
 
 void readMaterial(Section& s, Material& m) {
@@ -637,13 +639,48 @@ void readGas(Section& s, GasConfig& c) {
     }
 }
 
-/// Gas conduction runs in the static heat stage; the coupled heat inside the contact pass has no
-/// gas path yet, so a case asking for both is refused rather than run in vacuum.
-void checkGas(const CaseConfig& c, const Section& gas) {
-    if (c.gas && c.heat && c.heat->coupled) {
-        gas.fail("name", "gas conduction runs in the static heat stage only: remove [gas] or set "
-                         "heat.coupled = false");
+/// Radiation (material.emissivity > 0) runs in the static heat stage; the contact pass of coupled
+/// heat has no radiation path, so a case asking for both is refused rather than run without it.
+void checkRadiation(const CaseConfig& c, const Section& material, const Section& wall_material) {
+    if (!c.heat || !c.heat->coupled) {
+        return;
     }
+    const std::string message = "radiation runs in the static heat stage only: set emissivity = 0 "
+                                "(or leave it out) or heat.coupled = false";
+    if (c.material.emissivity > 0.0) {
+        material.fail("emissivity", message);
+    }
+    if (c.wall_material && c.wall_material->emissivity > 0.0) {
+        wall_material.fail("emissivity", message);
+    }
+}
+
+/// Whether toml++'s error is the shorthand gas = "..." and a [gas] table in one file.
+bool gasGivenTwice(std::string_view description) {
+    return description.find("redefine existing") != std::string_view::npos &&
+           description.find("'gas'") != std::string_view::npos;
+}
+
+/// `gas = "air"` at the top of the file: the shorthand of [gas] name = "air" (every property the
+/// name's). A [gas] table beside it is a TOML redefinition (parseCaseString says so).
+void readGasShorthand(const toml::table& root, const std::string& file, CaseConfig& config) {
+    const toml::node* node = root.get("gas");
+    if (node == nullptr || node->is_table()) {
+        return;
+    }
+    const std::optional<std::string> name = node->value<std::string>();
+    const std::optional<GasGap> gas = name ? namedGas(*name) : std::nullopt;
+    if (!gas) {
+        throw Error(
+            ErrorContext{file, static_cast<int>(node->source().begin.line), "gas"},
+            fmt::format("expected the name of a gas (\"{}\"), got {}; write e.g. gas = "
+                        "\"air\", or a [gas] table for other properties",
+                        fmt::join(gas_names, "\", \""),
+                        name ? fmt::format("\"{}\"", *name) : std::string(typeName(*node))));
+    }
+    config.gas.emplace();
+    config.gas->name = *name;
+    config.gas->properties = *gas;
 }
 
 void readOutput(Section& s, OutputConfig& c) {
@@ -992,7 +1029,7 @@ CaseConfig parseTable(const toml::table& root, const std::string& file,
                                         : "a key outside any section; keys belong in a [section]." +
                                               sectionsWithKey(key.str(), ""));
         }
-        if (!node.is_table()) {
+        if (!node.is_table() && key.str() != "gas") { // gas = "air": readGasShorthand
             throw Error(ErrorContext{file, line, std::string(key.str())},
                         fmt::format("expected a table [{}], got {}", key.str(), typeName(node)));
         }
@@ -1042,8 +1079,9 @@ CaseConfig parseTable(const toml::table& root, const std::string& file,
         s->finish();
     }
     checkAcrossSections(config, container, particles, compress, heat);
-    checkGas(config, gas);
     checkMixture(config, particles);
+    readGasShorthand(root, file, config);
+    checkRadiation(config, material, wall_material);
     return config;
 }
 
@@ -1115,7 +1153,11 @@ CaseConfig parseCaseString(std::string_view toml_text, const std::string& source
         const auto& where = e.source().begin;
         throw Error(
             ErrorContext{source_name, static_cast<int>(where.line), ""},
-            fmt::format("TOML syntax error at column {}: {}", where.column, e.description()));
+            fmt::format("TOML syntax error at column {}: {}{}", where.column, e.description(),
+                        gasGivenTwice(e.description())
+                            ? "; give the gas once: gas = \"air\" at the top of the file or a "
+                              "[gas] table (with name = \"air\"), not both"
+                            : ""));
     }
     return parseTable(root, source_name, base_dir);
 }
