@@ -14,8 +14,8 @@ option(TDEM_BUILD_BENCH "Build the Google Benchmark kernels" ON)
 # The SIMD target, as GROMACS's GMX_SIMD: `native` tunes for the build machine (-march=native;
 # the contact pass's AVX-512 loop where the compiler then defines __AVX512F__), `avx512` and
 # `avx2` for a known instruction set (x86-64-v4, with the AVX-512 loop, and x86-64-v3), `none`
-# for no -march at all (the plain loop only, for packagers). A pair rounds the same in the plain
-# and the AVX-512 loop (-ffp-contract=off below; PairForceKernel's bitwise tests).
+# for no -march at all (the plain loop only, for packagers). Every target runs the same contact
+# law source; the results are the same bit for bit.
 set(TDEM_SIMD native CACHE STRING "SIMD target: native, avx512, avx2 or none")
 set_property(CACHE TDEM_SIMD PROPERTY STRINGS native avx512 avx2 none)
 if(DEFINED TDEM_NATIVE)

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "tdem/contact/ContactParameters.hpp"
+#include "tdem/core/Simd.hpp"
 #include "tdem/core/Vec3.hpp"
 
 #include <cmath>
@@ -8,11 +9,14 @@
 namespace tdem {
 
 /// What a contact remembers between steps: the tangential spring force and the overlap at the last
-/// step (to scale the spring when the contact unloads).
-struct TangentialHistory {
-    Vec3 spring_force;    ///< [N], in the tangent plane
-    double overlap = 0.0; ///< [m]
+/// step (to scale the spring when the contact unloads). T is the number type (core/Simd.hpp):
+/// double for one contact, a lane type for several.
+template <class T>
+struct BasicTangentialHistory {
+    Vec3Of<T> spring_force; ///< [N], in the tangent plane
+    T overlap = T(0.0);     ///< [m]
 };
+using TangentialHistory = BasicTangentialHistory<double>;
 
 /// Hertz-Mindlin contact with the paper's damping (Kiani-Oshtorjani & Jalali 2019, Eqs. 22-33;
 /// doi:10.1016/j.ijheatmasstransfer.2019.118753), as docs/models.md, "Forces and torques" states
@@ -39,23 +43,29 @@ struct TangentialHistory {
 ///   LIGGGHTS convention), so re-sticking starts from a consistent state.
 ///
 /// A wall is the limit R_j, m_j -> infinity: pass R* = R_i, m* = m_i.
-struct ContactKinematics {
-    Vec3 normal;            ///< unit, from j towards i
-    double overlap;         ///< d > 0 [m]
-    Vec3 relative_velocity; ///< of i relative to j at the contact point [m/s]
-    double effective_radius;
-    double effective_mass;
+template <class T>
+struct BasicContactKinematics {
+    Vec3Of<T> normal;            ///< unit, from j towards i
+    T overlap;                   ///< d > 0 [m]
+    Vec3Of<T> relative_velocity; ///< of i relative to j at the contact point [m/s]
+    T effective_radius;
+    T effective_mass;
 };
+using ContactKinematics = BasicContactKinematics<double>;
 
-struct ContactForce {
-    Vec3 force;          ///< on i (j feels -force) [N]
-    Vec3 tangential;     ///< tangential part of force, for the torques [N]
-    double normal_force; ///< F_n >= 0 [N]
+template <class T>
+struct BasicContactForce {
+    Vec3Of<T> force;      ///< on i (j feels -force) [N]
+    Vec3Of<T> tangential; ///< tangential part of force, for the torques [N]
+    T normal_force;       ///< F_n >= 0 [N]
 };
+using ContactForce = BasicContactForce<double>;
 
 /// Contact-point velocity of i relative to j: v_i - v_j - (R_i w_i + R_j w_j) x n, n from j to i.
-inline Vec3 contactVelocity(const Vec3& v_i, const Vec3& v_j, const Vec3& w_i, const Vec3& w_j,
-                            double r_i, double r_j, const Vec3& n) noexcept {
+template <class T>
+[[gnu::always_inline]] inline Vec3Of<T>
+contactVelocity(const Vec3Of<T>& v_i, const Vec3Of<T>& v_j, const Vec3Of<T>& w_i,
+                const Vec3Of<T>& w_j, const T& r_i, const T& r_j, const Vec3Of<T>& n) noexcept {
     return v_i - v_j - cross(w_i * r_i + w_j * r_j, n);
 }
 
@@ -65,46 +75,53 @@ inline Vec3 contactVelocity(const Vec3& v_i, const Vec3& v_j, const Vec3& w_i, c
 /// and the heat's contact radius is too, so one square root serves all three. Pure apart from
 /// `history`. The result equals the formulas above to round-off.
 ///
-/// Written without branches (both sides of each choice are computed, then one is selected), so
-/// that the DEM's pair loop, which calls this for every list entry, compiles to SIMD code: eight
-/// contacts per AVX-512 instruction. The selected value is the one a branch would compute, so
-/// the numbers are the same as a branching version's, bit for bit.
-inline ContactForce hertzMindlin(const ContactConstants& c, const ContactKinematics& k,
-                                 double contact_root, double dt,
-                                 TangentialHistory& history) noexcept {
-    const Vec3& n = k.normal;
-    const double d = k.overlap;
-    const double kn_sqrt_d = c.normal_factor * contact_root; // K_n sqrt(d) = 2/3 S_n
-    const double vn = dot(k.relative_velocity, n);
-    const double damping_root = std::sqrt(k.effective_mass * kn_sqrt_d);
-    const double fn = std::max(0.0, kn_sqrt_d * d - c.damping_ratio * damping_root * vn);
+/// `Constants` is ContactConstants, or a struct of the same fields in lanes of T (the vector
+/// pair loop's, several material pairs at once). Written without branches (both sides of each
+/// choice are computed, then one is selected) and only with core/Simd.hpp's operations, so that
+/// the scalar pair loop, the wall contacts and the vector pair loop run this one source: T =
+/// double, or eight lanes for eight contacts. The selected value is the one a branch would
+/// compute, so the numbers are the same as a branching version's, bit for bit, in every lane.
+template <class T, class Constants>
+[[gnu::always_inline]] inline BasicContactForce<T>
+hertzMindlin(const Constants& c, const BasicContactKinematics<T>& k, const T& contact_root,
+             double dt, BasicTangentialHistory<T>& history) noexcept {
+    using std::abs;
+    using std::sqrt;
+    const T zero(0.0);
+    const Vec3Of<T>& n = k.normal;
+    const T& d = k.overlap;
+    const T kn_sqrt_d = c.normal_factor * contact_root; // K_n sqrt(d) = 2/3 S_n
+    const T vn = dot(k.relative_velocity, n);
+    const T damping_root = sqrt(k.effective_mass * kn_sqrt_d);
+    const T fn_unclamped = kn_sqrt_d * d - c.damping_ratio * damping_root * vn;
+    const T fn = select(zero < fn_unclamped, fn_unclamped, zero); // std::max(0, .)
 
     // Keep the spring in the current tangent plane with its length (rigid rotation of the
     // contact), scale it down by sqrt(d/d_old) if the contact unloads, then add this step's slip.
-    const Vec3 old = history.spring_force;
-    const double old_length2 = norm2(old);
-    const Vec3 projected = old - n * dot(old, n);
-    const double projected_length2 = norm2(projected);
-    const bool unloading = d < history.overlap;
-    const double numerator = unloading ? old_length2 * d : old_length2;
-    const double denominator = unloading ? projected_length2 * history.overlap : projected_length2;
-    const double scale2 = denominator > 0.0 ? numerator / denominator : 0.0;
+    const Vec3Of<T> old = history.spring_force;
+    const T old_length2 = norm2(old);
+    const Vec3Of<T> projected = old - n * dot(old, n);
+    const T projected_length2 = norm2(projected);
+    const auto unloading = d < history.overlap;
+    const T numerator = select(unloading, old_length2 * d, old_length2);
+    const T denominator = select(unloading, projected_length2 * history.overlap, projected_length2);
+    const T scale2 = select(denominator > zero, numerator / denominator, zero);
     // The normal turns by ~|w| dt per step, so scale2 - 1 is ~1e-12 while loaded: there
     // sqrt(1 + x) = 1 + x/2 - x^2/8 + ..., and for |x| < 1e-8 the dropped term is < 2e-17,
     // below the rounding of the square root itself.
-    const double x = scale2 - 1.0;
-    const double factor = std::abs(x) < 1e-8 ? 1.0 + 0.5 * x : std::sqrt(scale2);
-    Vec3 spring = select(old_length2 > 0.0, projected * factor, old);
-    const Vec3 vt = k.relative_velocity - n * vn;
-    const double kt = c.shear_factor * contact_root;
-    spring -= vt * (kt * dt);
+    const T x = scale2 - T(1.0);
+    const T factor = select(abs(x) < T(1e-8), T(1.0) + T(0.5) * x, sqrt(scale2));
+    Vec3Of<T> spring = select(old_length2 > zero, projected * factor, old);
+    const Vec3Of<T> vt = k.relative_velocity - n * vn;
+    const T kt = c.shear_factor * contact_root;
+    spring -= vt * (kt * T(dt));
 
-    const double eta_t = c.tangential_damping * damping_root;
-    Vec3 ft = spring - vt * eta_t;
-    const double ft_max = c.friction * fn;
-    const double ft_length2 = norm2(ft);
-    const bool sliding = ft_length2 > ft_max * ft_max;
-    ft = select(sliding, ft * (ft_max / std::sqrt(ft_length2)), ft);
+    const T eta_t = c.tangential_damping * damping_root;
+    Vec3Of<T> ft = spring - vt * eta_t;
+    const T ft_max = c.friction * fn;
+    const T ft_length2 = norm2(ft);
+    const auto sliding = ft_length2 > ft_max * ft_max;
+    ft = select(sliding, ft * (ft_max / sqrt(ft_length2)), ft);
     spring = select(sliding, ft + vt * eta_t, spring);
     history.spring_force = spring;
     history.overlap = d;

@@ -18,8 +18,11 @@ struct Material {
     double shearModulus() const noexcept { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
 };
 
-inline double sphereVolume(double radius) noexcept {
-    return 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
+/// 4/3 pi R^3, for R a double or a lane type (core/Simd.hpp): the pair loops take the masses
+/// from the radii through this one formula.
+template <class T>
+inline T sphereVolume(const T& radius) noexcept {
+    return T(4.0 / 3.0 * std::numbers::pi) * radius * radius * radius;
 }
 
 /// Rayleigh time t_R = pi R sqrt(rho/G) / (0.1631 sigma + 0.8766): the period of the Rayleigh

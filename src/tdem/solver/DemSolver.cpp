@@ -734,9 +734,10 @@ void DemSolver::finishBlock(std::size_t b, bool kick, double& heat_ratio) noexce
             kHeat ? m_conduction->walls()[w] : WallThermalCondition::adiabatic();
         Vec3 block_force;
         double block_heat = 0.0;
-        // The shape's contact geometry, dispatched once per wall and block.
+        // The shape's contact geometry, dispatched once per wall and block. Inlined by force:
+        // out of line, the loop reaches the arrays through the closure and loses __restrict.
         std::visit(
-            [&](const auto& shape) {
+            [&](const auto& shape) __attribute__((always_inline)) {
                 for (auto it = first; it != last; ++it) {
                     const auto k = static_cast<std::size_t>(it - entries.particle.begin());
                     const std::uint32_t i = *it;

@@ -8,6 +8,7 @@
 #include "tdem/core/Vec3.hpp"
 #include "tdem/solver/PairForceArrays.hpp"
 #include "tdem/solver/PairForceKernelAvx512.hpp"
+#include "tdem/solver/PairForceKernelEntry.hpp"
 
 #include <cmath>
 #include <cstddef>
@@ -17,6 +18,46 @@ namespace tdem {
 
 namespace detail {
 
+/// pairEntry's access to one entry of the plain loop: its spheres' values one by one, and its
+/// outputs. Component by component: GCC vectorises the loop over these loads and stores, not
+/// over copies of whole structs.
+struct OneEntry {
+    const PairForceArrays& a;
+    TangentialHistory* __restrict entry_history; ///< the entry's
+    double* __restrict conductance;              ///< the entry's (with kHeat)
+    std::size_t e;                               ///< in the chunk arrays
+    std::uint32_t i;
+    std::uint32_t j;
+    double radius_i;
+    double radius_j;
+
+    static Vec3 load(const Vec3& r) noexcept { return Vec3{r.x, r.y, r.z}; }
+    Vec3 position_i() const noexcept { return load(a.position[i]); }
+    Vec3 position_j() const noexcept { return load(a.position[j]); }
+    Vec3 velocity_i() const noexcept { return load(a.velocity[i]); }
+    Vec3 velocity_j() const noexcept { return load(a.velocity[j]); }
+    Vec3 spin_i() const noexcept { return load(a.spin[i]); }
+    Vec3 spin_j() const noexcept { return load(a.spin[j]); }
+    TangentialHistory history() const noexcept {
+        return {load(entry_history->spring_force), entry_history->overlap};
+    }
+    void storeHistory(const TangentialHistory& h) const noexcept {
+        entry_history->spring_force = h.spring_force;
+        entry_history->overlap = h.overlap;
+    }
+    void storeForce(const Vec3& f) const noexcept {
+        a.force.x[e] = f.x;
+        a.force.y[e] = f.y;
+        a.force.z[e] = f.z;
+    }
+    void storeAxis(const Vec3& n) const noexcept {
+        a.axis.x[e] = n.x;
+        a.axis.y[e] = n.y;
+        a.axis.z[e] = n.z;
+    }
+    void storeConductance(double k) const noexcept { *conductance = k; }
+};
+
 /// The loop of pairForces(). `kOneMaterial`: every particle has material 0, so the pair's
 /// constants are loop-invariant (a per-entry lookup of a struct keeps GCC from vectorising).
 /// `kHeat`: also each entry's conductance.
@@ -24,73 +65,32 @@ template <bool kOneMaterial, bool kHeat>
 void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
                    const ContactTable& table, double dt, std::size_t begin,
                    std::size_t count) noexcept {
-    const Vec3* __restrict x = a.position;
-    const Vec3* __restrict v = a.velocity;
-    const Vec3* __restrict spin = a.spin;
     const double* __restrict radius = a.radius;
     const double* __restrict density = a.density;
-    const double single_density = density[0];
     const std::uint16_t* __restrict type = a.type;
     const std::uint32_t* __restrict owner = a.owner;
     const std::uint32_t* __restrict neighbor = a.neighbor + begin;
     TangentialHistory* __restrict history = a.history + begin;
-    double* __restrict force_x = a.force.x;
-    double* __restrict force_y = a.force.y;
-    double* __restrict force_z = a.force.z;
-    double* __restrict axis_x = a.axis.x;
-    double* __restrict axis_y = a.axis.y;
-    double* __restrict axis_z = a.axis.z;
     double* __restrict chunk_conductance = heat.conductance;
     const double* __restrict coefficient = heat.coefficient;
     const std::size_t materials = heat.materials;
     const double sqrt_radius_factor = std::sqrt(heat.radius_factor);
     const double single_coefficient = kHeat ? coefficient[0] : 0.0;
     const ContactConstants single = table.constants(0, 0);
-    const Vec3 zero{};
 #pragma GCC ivdep
     for (std::size_t e = 0; e < count; ++e) {
         const std::uint32_t i = owner[e];
         const std::uint32_t j = neighbor[e];
-        const Vec3 d = x[i] - x[j];
-        const double distance2 = norm2(d);
-        const double ri = radius[i];
-        const double rj = radius[j];
-        const double reach = ri + rj;
-        const bool touching = distance2 < reach * reach;
-        const double distance = std::sqrt(distance2);
-        // One division for 1/distance, R* = ri rj / reach and m* = mi mj / (mi + mj).
-        // The masses from the radii (as Particles::massOf: no mass array to gather from).
-        const double mi = (kOneMaterial ? single_density : density[type[i]]) * sphereVolume(ri);
-        const double mj = (kOneMaterial ? single_density : density[type[j]]) * sphereVolume(rj);
-        const double mass_sum = mi + mj;
-        const double q = 1.0 / (distance * reach * mass_sum);
-        const Vec3 normal = d * (reach * mass_sum * q);
-        const double r_eff = ri * rj * (distance * mass_sum * q);
-        const ContactKinematics k{normal, reach - distance,
-                                  contactVelocity(v[i], v[j], spin[i], spin[j], ri, rj, normal),
-                                  r_eff, mi * mj * (distance * reach * q)};
-        TangentialHistory h = history[e];
-        const double contact_root = std::sqrt(r_eff * k.overlap); // NaN where apart
-        const ContactForce c = hertzMindlin(
-            kOneMaterial ? single : table.constants(type[i], type[j]), k, contact_root, dt, h);
-        history[e].spring_force = select(touching, h.spring_force, zero);
-        history[e].overlap = touching ? h.overlap : 0.0;
-        const Vec3 f = select(touching, c.force, zero);
-        const Vec3 axis = select(touching, cross(normal, c.tangential), zero);
-        force_x[e] = f.x;
-        force_y[e] = f.y;
-        force_z[e] = f.z;
-        axis_x[e] = axis.x;
-        axis_y[e] = axis.y;
-        axis_z[e] = axis.z;
-        if constexpr (kHeat) {
-            // ConductanceGraph's contact radius a = sqrt(factor R* delta), from the square root
-            // the force already took (the same to an ulp or two; NaN where apart, not selected).
-            const double g =
-                kOneMaterial ? single_coefficient : coefficient[type[i] * materials + type[j]];
-            const double contact_radius = sqrt_radius_factor * contact_root;
-            chunk_conductance[e] = touching ? g * contact_radius : 0.0;
-        }
+        OneEntry io{a,         history + e, kHeat ? chunk_conductance + e : nullptr, e, i, j,
+                    radius[i], radius[j]};
+        const double density_i = kOneMaterial ? density[0] : density[type[i]];
+        const double density_j = kOneMaterial ? density[0] : density[type[j]];
+        const double g = !kHeat || kOneMaterial ? single_coefficient
+                                                : coefficient[type[i] * materials + type[j]];
+        const ContactConstants pair = kOneMaterial ? single : table.constants(type[i], type[j]);
+        pairEntry<kHeat>(
+            io, PairEntryMaterials<double, ContactConstants>{density_i, density_j, pair, g},
+            sqrt_radius_factor, dt);
     }
 }
 

@@ -1,18 +1,20 @@
 #pragma once
 
-// The pair loop written out in AVX-512, eight entries per instruction: with one particle material
-// (the pair's constants broadcast) or several (gathered from the material tables per entry).
+// The pair loop written out for AVX-512, eight entries per instruction: with one particle
+// material (the pair's constants broadcast) or several (gathered from the material tables per
+// entry). The formulas are not here: each group of eight entries runs pairGeometry() and
+// pairEntry() (PairForceKernelEntry.hpp, with hertzMindlin) instantiated for eight lanes
+// (core/SimdDoubles.hpp), the source the plain loop of PairForceKernel.hpp runs for one entry.
 //
-// Why by hand: GCC vectorises the loop of PairForceKernel.hpp for one material, but it loads each
+// Why the gathers by hand: GCC vectorises the plain loop for one material, but it loads each
 // component of the six gathered vectors (x, v, w of i and of j) with its own scalar load and
 // insert, about half of the loop's instructions; for several materials it does not vectorise it
 // at all (the per-entry lookup of the pair's constants). Here a sphere's vector is one masked
 // 256-bit load and eight of them are transposed into three component vectors with seven shuffles.
 //
-// Bitwise the same as the loop of PairForceKernel.hpp: every product, sum, quotient and square
-// root is the same IEEE operation on the same operands in the same order (the build never
-// contracts a multiply and an add, see CMakeLists.txt), and every `?:` is a blend on the same
-// comparison. PairForceKernelTest checks it entry by entry.
+// Bitwise the same as the plain loop: the lanes run the same operations on the same operands in
+// the same order (the build never contracts a multiply and an add, see CMakeLists.txt).
+// PairForceKernelTest checks it entry by entry.
 
 #if defined(__AVX512F__) && defined(__AVX512VL__)
 
@@ -20,15 +22,16 @@
 
 #include "tdem/contact/ContactParameters.hpp"
 #include "tdem/contact/HertzMindlin.hpp"
-#include "tdem/core/Material.hpp"
+#include "tdem/core/Simd.hpp"
+#include "tdem/core/SimdDoubles.hpp"
 #include "tdem/core/Vec3.hpp"
 #include "tdem/solver/PairForceArrays.hpp"
+#include "tdem/solver/PairForceKernelEntry.hpp"
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <immintrin.h>
-#include <numbers>
 
 namespace tdem::detail {
 
@@ -48,26 +51,16 @@ static_assert(sizeof(TangentialHistory) == 4 * sizeof(double));
 [[gnu::always_inline]] inline __m512d unpackHigh(__m512d a, __m512d b) noexcept {
     return _mm512_maskz_unpackhi_pd(0xff, a, b);
 }
-[[gnu::always_inline]] inline __m512d squareRoot(__m512d a) noexcept {
-    return _mm512_maskz_sqrt_pd(0xff, a);
-}
 /// a in the low half, b in the high half.
 [[gnu::always_inline]] inline __m512d halves(__m256d a, __m256d b) noexcept {
     return _mm512_maskz_insertf64x4(0xff, _mm512_maskz_insertf64x4(0xff, _mm512_setzero_pd(), a, 0),
                                     b, 1);
 }
 
-/// Eight vectors as three vectors of components.
-struct Lanes3 {
-    __m512d x;
-    __m512d y;
-    __m512d z;
-};
-
 /// base[index[0]] .. base[index[7]]. The mask keeps each load inside its 24-byte record, so the
 /// last sphere's never reads past the array.
-[[gnu::always_inline]] inline Lanes3 gatherVec3(const Vec3* __restrict base,
-                                                const std::uint32_t* __restrict index) noexcept {
+[[gnu::always_inline]] inline Lanes3<Doubles8>
+gatherVec3(const Vec3* __restrict base, const std::uint32_t* __restrict index) noexcept {
     const auto record = [&](int k) { return _mm256_maskz_loadu_pd(0x7, &base[index[k]].x); };
     const auto pair = [&](int lo, int hi) { return halves(record(lo), record(hi)); };
     const __m512d r04 = pair(0, 4); // x0 y0 z0 0 | x4 y4 z4 0
@@ -80,17 +73,13 @@ struct Lanes3 {
     const __m512d y23 = unpackHigh(r26, r37);
     const __m512i low = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
     const __m512i high = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
-    return {_mm512_permutex2var_pd(xz01, low, xz23), _mm512_permutex2var_pd(y01, low, y23),
-            _mm512_permutex2var_pd(xz01, high, xz23)};
+    return {Doubles8(_mm512_permutex2var_pd(xz01, low, xz23)),
+            Doubles8(_mm512_permutex2var_pd(y01, low, y23)),
+            Doubles8(_mm512_permutex2var_pd(xz01, high, xz23))};
 }
 
-/// Eight consecutive histories as spring x, y, z and overlap.
-struct HistoryLanes {
-    Lanes3 spring;
-    __m512d overlap;
-};
-
-[[gnu::always_inline]] inline HistoryLanes
+/// Eight consecutive histories in lanes.
+[[gnu::always_inline]] inline BasicTangentialHistory<Doubles8>
 loadHistory(const TangentialHistory* __restrict h) noexcept {
     const double* p = &h->spring_force.x;
     const __m512d h01 = _mm512_loadu_pd(p); // sx0 sy0 sz0 d0 | sx1 sy1 sz1 d1
@@ -103,20 +92,25 @@ loadHistory(const TangentialHistory* __restrict h) noexcept {
     const __m512d yd47 = unpackHigh(h45, h67);
     const __m512i low = _mm512_setr_epi64(0, 4, 1, 5, 8, 12, 9, 13);
     const __m512i high = _mm512_setr_epi64(2, 6, 3, 7, 10, 14, 11, 15);
-    return {{_mm512_permutex2var_pd(xz03, low, xz47), _mm512_permutex2var_pd(yd03, low, yd47),
-             _mm512_permutex2var_pd(xz03, high, xz47)},
-            _mm512_permutex2var_pd(yd03, high, yd47)};
+    return {{Doubles8(_mm512_permutex2var_pd(xz03, low, xz47)),
+             Doubles8(_mm512_permutex2var_pd(yd03, low, yd47)),
+             Doubles8(_mm512_permutex2var_pd(xz03, high, xz47))},
+            Doubles8(_mm512_permutex2var_pd(yd03, high, yd47))};
 }
 
 /// The inverse of loadHistory.
-[[gnu::always_inline]] inline void storeHistory(TangentialHistory* __restrict h,
-                                                const HistoryLanes& v) noexcept {
+[[gnu::always_inline]] inline void
+storeHistory(TangentialHistory* __restrict h, const BasicTangentialHistory<Doubles8>& v) noexcept {
+    const __m512d spring_x = static_cast<__m512d>(v.spring_force.x);
+    const __m512d spring_y = static_cast<__m512d>(v.spring_force.y);
+    const __m512d spring_z = static_cast<__m512d>(v.spring_force.z);
+    const __m512d overlap = static_cast<__m512d>(v.overlap);
     const __m512i first = _mm512_setr_epi64(0, 2, 8, 10, 1, 3, 9, 11);    // entries 0-3
     const __m512i second = _mm512_setr_epi64(4, 6, 12, 14, 5, 7, 13, 15); // entries 4-7
-    const __m512d xz03 = _mm512_permutex2var_pd(v.spring.x, first, v.spring.z);
-    const __m512d yd03 = _mm512_permutex2var_pd(v.spring.y, first, v.overlap);
-    const __m512d xz47 = _mm512_permutex2var_pd(v.spring.x, second, v.spring.z);
-    const __m512d yd47 = _mm512_permutex2var_pd(v.spring.y, second, v.overlap);
+    const __m512d xz03 = _mm512_permutex2var_pd(spring_x, first, spring_z);
+    const __m512d yd03 = _mm512_permutex2var_pd(spring_y, first, overlap);
+    const __m512d xz47 = _mm512_permutex2var_pd(spring_x, second, spring_z);
+    const __m512d yd47 = _mm512_permutex2var_pd(spring_y, second, overlap);
     double* p = &h->spring_force.x;
     _mm512_storeu_pd(p, unpackLow(xz03, yd03));
     _mm512_storeu_pd(p + 8, unpackHigh(xz03, yd03));
@@ -126,24 +120,24 @@ loadHistory(const TangentialHistory* __restrict h) noexcept {
 
 /// What eight entries' material pairs make of them: the masses' densities, the contact
 /// constants (ContactConstants) and the conductance coefficient.
+/// The contact constants are ContactConstants' fields, so that hertzMindlin takes this struct.
 struct PairLanes {
-    __m512d density_i;
-    __m512d density_j;
-    __m512d normal_factor;
-    __m512d shear_factor;
-    __m512d damping_ratio;
-    __m512d tangential_damping;
-    __m512d friction;
-    __m512d coefficient; ///< g; zero without heat
+    Doubles8 density_i;
+    Doubles8 density_j;
+    Doubles8 normal_factor;
+    Doubles8 shear_factor;
+    Doubles8 damping_ratio;
+    Doubles8 tangential_damping;
+    Doubles8 friction;
+    Doubles8 coefficient; ///< g; zero without heat
 };
 
 /// The lanes of one material pair, for every entry.
 [[gnu::always_inline]] inline PairLanes broadcast(double density, const ContactConstants& c,
                                                   double coefficient) noexcept {
-    return {_mm512_set1_pd(density),         _mm512_set1_pd(density),
-            _mm512_set1_pd(c.normal_factor), _mm512_set1_pd(c.shear_factor),
-            _mm512_set1_pd(c.damping_ratio), _mm512_set1_pd(c.tangential_damping),
-            _mm512_set1_pd(c.friction),      _mm512_set1_pd(coefficient)};
+    return {Doubles8(density),        Doubles8(density),         Doubles8(c.normal_factor),
+            Doubles8(c.shear_factor), Doubles8(c.damping_ratio), Doubles8(c.tangential_damping),
+            Doubles8(c.friction),     Doubles8(coefficient)};
 }
 
 /// The lanes of entries i[0..7] - j[0..7] from the material tables, gathered (the tables are a
@@ -168,7 +162,7 @@ gatherPairs(const PairForceArrays& a, const PairConductionArrays& heat, const Co
         _mm256_mullo_epi32(pair_of(table.types()), _mm256_set1_epi32(5)); // 5 doubles a pair
     const double* constants = reinterpret_cast<const double*>(table.allConstants().data());
     const auto gather = [](__m256i index, const double* base) {
-        return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xff, index, base, 8);
+        return Doubles8(_mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xff, index, base, 8));
     };
     return {gather(ti, a.density),
             gather(tj, a.density),
@@ -177,51 +171,56 @@ gatherPairs(const PairForceArrays& a, const PairConductionArrays& heat, const Co
             gather(fields, constants + 2),
             gather(fields, constants + 3),
             gather(fields, constants + 4),
-            kHeat ? gather(pair_of(heat.materials), heat.coefficient) : _mm512_setzero_pd()};
+            kHeat ? gather(pair_of(heat.materials), heat.coefficient) : Doubles8(0.0)};
 }
 
+/// pairEntry's access to eight entries of the AVX-512 loop: the spheres' values gathered and
+/// transposed, the outputs stored as lanes.
+struct EightEntries {
+    const PairForceArrays& a;
+    const std::uint32_t* __restrict i;       ///< the eight owners
+    const std::uint32_t* __restrict j;       ///< the eight neighbours
+    TangentialHistory* __restrict histories; ///< the eight entries'
+    double* __restrict conductance;          ///< the eight entries' (with kHeat)
+    std::size_t e;                           ///< the first one's in the chunk arrays
+    Doubles8 radius_i;
+    Doubles8 radius_j;
+
+    Lanes3<Doubles8> position_i() const noexcept { return gatherVec3(a.position, i); }
+    Lanes3<Doubles8> position_j() const noexcept { return gatherVec3(a.position, j); }
+    Lanes3<Doubles8> velocity_i() const noexcept { return gatherVec3(a.velocity, i); }
+    Lanes3<Doubles8> velocity_j() const noexcept { return gatherVec3(a.velocity, j); }
+    Lanes3<Doubles8> spin_i() const noexcept { return gatherVec3(a.spin, i); }
+    Lanes3<Doubles8> spin_j() const noexcept { return gatherVec3(a.spin, j); }
+    BasicTangentialHistory<Doubles8> history() const noexcept { return loadHistory(histories); }
+    void storeHistory(const BasicTangentialHistory<Doubles8>& h) const noexcept {
+        detail::storeHistory(histories, h);
+    }
+    void storeForce(const Lanes3<Doubles8>& f) const noexcept { store(a.force, f); }
+    void storeAxis(const Lanes3<Doubles8>& n) const noexcept { store(a.axis, n); }
+    void storeConductance(const Doubles8& k) const noexcept { k.store_unaligned(conductance); }
+    void store(const Vec3Columns& target, const Lanes3<Doubles8>& v) const noexcept {
+        v.x.store_unaligned(target.x + e);
+        v.y.store_unaligned(target.y + e);
+        v.z.store_unaligned(target.z + e);
+    }
+};
+
+// The library's square root of eight lanes is the unmasked intrinsic, of which GCC 12 warns as
+// above (bug 105593); the warning points into the intrinsics header, and it is off only where
+// this loop inlines it.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 /// Entries [begin, begin + count) of pairForceLoop<kOneMaterial, kHeat>, count a multiple of 8,
 /// the same arrays and the same results.
 template <bool kOneMaterial, bool kHeat>
 void pairForceLoopAvx512(const PairForceArrays& a, const PairConductionArrays& heat,
                          const ContactTable& table, double dt, std::size_t begin,
                          std::size_t count) noexcept {
-    const auto mul = [](__m512d p, __m512d q) { return _mm512_mul_pd(p, q); };
-    const auto add = [](__m512d p, __m512d q) { return _mm512_add_pd(p, q); };
-    const auto sub = [](__m512d p, __m512d q) { return _mm512_sub_pd(p, q); };
-    const auto dot = [&](const Lanes3& p, const Lanes3& q) {
-        return add(add(mul(p.x, q.x), mul(p.y, q.y)), mul(p.z, q.z));
-    };
-    const auto cross = [&](const Lanes3& p, const Lanes3& q) {
-        return Lanes3{sub(mul(p.y, q.z), mul(p.z, q.y)), sub(mul(p.z, q.x), mul(p.x, q.z)),
-                      sub(mul(p.x, q.y), mul(p.y, q.x))};
-    };
-    const auto scaled = [&](const Lanes3& p, __m512d s) {
-        return Lanes3{mul(p.x, s), mul(p.y, s), mul(p.z, s)};
-    };
-    const auto minus = [&](const Lanes3& p, const Lanes3& q) {
-        return Lanes3{sub(p.x, q.x), sub(p.y, q.y), sub(p.z, q.z)};
-    };
-    // `condition ? yes : no` lane by lane.
-    const auto choose = [](__mmask8 condition, __m512d yes, __m512d no) {
-        return _mm512_mask_blend_pd(condition, no, yes);
-    };
-    const auto choose3 = [&](__mmask8 condition, const Lanes3& yes, const Lanes3& no) {
-        return Lanes3{choose(condition, yes.x, no.x), choose(condition, yes.y, no.y),
-                      choose(condition, yes.z, no.z)};
-    };
-    const auto less = [](__m512d p, __m512d q) { return _mm512_cmp_pd_mask(p, q, _CMP_LT_OQ); };
-
-    const __m512d zero = _mm512_setzero_pd();
-    const __m512d one = _mm512_set1_pd(1.0);
-    const __m512d half = _mm512_set1_pd(0.5);
-    const __m512d small = _mm512_set1_pd(1e-8);
-    const __m512d volume = _mm512_set1_pd(4.0 / 3.0 * std::numbers::pi);
-    const __m512d step = _mm512_set1_pd(dt);
-    const __m512d sqrt_radius_factor = _mm512_set1_pd(std::sqrt(heat.radius_factor));
+    const double sqrt_radius_factor = std::sqrt(heat.radius_factor);
     const PairLanes single =
         broadcast(a.density[0], table.constants(0, 0), kHeat ? heat.coefficient[0] : 0.0);
-
+    const __m512d zero = _mm512_setzero_pd();
     const std::uint32_t* __restrict owner = a.owner;
     const std::uint32_t* __restrict neighbor = a.neighbor + begin;
     TangentialHistory* __restrict history = a.history + begin;
@@ -232,92 +231,25 @@ void pairForceLoopAvx512(const PairForceArrays& a, const PairConductionArrays& h
         const __m256i j_index = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(j));
         // A gather's indices are signed: fine below 2^31 spheres per rank (600 GB of them).
         // (Masked, from zeros: the unmasked gather's start value is another of GCC 12's warnings.)
-        const __m512d ri = _mm512_mask_i32gather_pd(zero, 0xff, i_index, a.radius, 8);
-        const __m512d rj = _mm512_mask_i32gather_pd(zero, 0xff, j_index, a.radius, 8);
+        EightEntries io{a,
+                        i,
+                        j,
+                        history + e,
+                        kHeat ? heat.conductance + e : nullptr,
+                        e,
+                        Doubles8(_mm512_mask_i32gather_pd(zero, 0xff, i_index, a.radius, 8)),
+                        Doubles8(_mm512_mask_i32gather_pd(zero, 0xff, j_index, a.radius, 8))};
         PairLanes c = single;
         if constexpr (!kOneMaterial) {
             c = gatherPairs<kHeat>(a, heat, table, i, j);
         }
-
-        const Lanes3 d = minus(gatherVec3(a.position, i), gatherVec3(a.position, j));
-        const __m512d distance2 = dot(d, d);
-        const __m512d reach = add(ri, rj);
-        const __mmask8 touching = less(distance2, mul(reach, reach));
-        const __m512d distance = squareRoot(distance2);
-        const __m512d mi = mul(c.density_i, mul(mul(mul(volume, ri), ri), ri));
-        const __m512d mj = mul(c.density_j, mul(mul(mul(volume, rj), rj), rj));
-        const __m512d mass_sum = add(mi, mj);
-        const __m512d distance_reach = mul(distance, reach);
-        const __m512d q = _mm512_div_pd(one, mul(distance_reach, mass_sum));
-        const Lanes3 n = scaled(d, mul(mul(reach, mass_sum), q));
-        const __m512d r_eff = mul(mul(ri, rj), mul(mul(distance, mass_sum), q));
-        const __m512d overlap = sub(reach, distance);
-        const __m512d m_eff = mul(mul(mi, mj), mul(distance_reach, q));
-
-        // contactVelocity: v_i - v_j - (w_i R_i + w_j R_j) x n.
-        const Lanes3 wi = gatherVec3(a.spin, i);
-        const Lanes3 wj = gatherVec3(a.spin, j);
-        const Lanes3 lever{add(mul(wi.x, ri), mul(wj.x, rj)), add(mul(wi.y, ri), mul(wj.y, rj)),
-                           add(mul(wi.z, ri), mul(wj.z, rj))};
-        const Lanes3 rv =
-            minus(minus(gatherVec3(a.velocity, i), gatherVec3(a.velocity, j)), cross(lever, n));
-
-        // hertzMindlin.
-        const HistoryLanes h = loadHistory(history + e);
-        const __m512d contact_root = squareRoot(mul(r_eff, overlap));
-        const __m512d kn_sqrt_d = mul(c.normal_factor, contact_root);
-        const __m512d vn = dot(rv, n);
-        const __m512d damping_root = squareRoot(mul(m_eff, kn_sqrt_d));
-        const __m512d fn_elastic_damped =
-            sub(mul(kn_sqrt_d, overlap), mul(mul(c.damping_ratio, damping_root), vn));
-        const __m512d fn = choose(less(zero, fn_elastic_damped), fn_elastic_damped, zero);
-
-        const Lanes3& old = h.spring;
-        const __m512d old_length2 = dot(old, old);
-        const Lanes3 projected = minus(old, scaled(n, dot(old, n)));
-        const __m512d projected_length2 = dot(projected, projected);
-        const __mmask8 unloading = less(overlap, h.overlap);
-        const __m512d numerator = choose(unloading, mul(old_length2, overlap), old_length2);
-        const __m512d denominator =
-            choose(unloading, mul(projected_length2, h.overlap), projected_length2);
-        const __m512d scale2 =
-            choose(less(zero, denominator), _mm512_div_pd(numerator, denominator), zero);
-        const __m512d x = sub(scale2, one);
-        const __m512d factor =
-            choose(less(_mm512_abs_pd(x), small), add(one, mul(half, x)), squareRoot(scale2));
-        Lanes3 spring = choose3(less(zero, old_length2), scaled(projected, factor), old);
-        const Lanes3 vt = minus(rv, scaled(n, vn));
-        const __m512d kt = mul(c.shear_factor, contact_root);
-        spring = minus(spring, scaled(vt, mul(kt, step)));
-
-        const __m512d eta_t = mul(c.tangential_damping, damping_root);
-        Lanes3 ft = minus(spring, scaled(vt, eta_t));
-        const __m512d ft_max = mul(c.friction, fn);
-        const __m512d ft_length2 = dot(ft, ft);
-        const __mmask8 sliding = less(mul(ft_max, ft_max), ft_length2);
-        ft = choose3(sliding, scaled(ft, _mm512_div_pd(ft_max, squareRoot(ft_length2))), ft);
-        const Lanes3 vt_eta = scaled(vt, eta_t);
-        spring = choose3(
-            sliding, Lanes3{add(ft.x, vt_eta.x), add(ft.y, vt_eta.y), add(ft.z, vt_eta.z)}, spring);
-
-        // Zeros and a cleared history where the spheres are apart.
-        const auto kept = [&](__m512d v) { return _mm512_maskz_mov_pd(touching, v); };
-        storeHistory(history + e,
-                     {{kept(spring.x), kept(spring.y), kept(spring.z)}, kept(overlap)});
-        const Lanes3 fn_n = scaled(n, fn);
-        _mm512_storeu_pd(a.force.x + e, kept(add(fn_n.x, ft.x)));
-        _mm512_storeu_pd(a.force.y + e, kept(add(fn_n.y, ft.y)));
-        _mm512_storeu_pd(a.force.z + e, kept(add(fn_n.z, ft.z)));
-        const Lanes3 axis = cross(n, ft);
-        _mm512_storeu_pd(a.axis.x + e, kept(axis.x));
-        _mm512_storeu_pd(a.axis.y + e, kept(axis.y));
-        _mm512_storeu_pd(a.axis.z + e, kept(axis.z));
-        if constexpr (kHeat) {
-            _mm512_storeu_pd(heat.conductance + e,
-                             kept(mul(c.coefficient, mul(sqrt_radius_factor, contact_root))));
-        }
+        pairEntry<kHeat>(
+            io, PairEntryMaterials<Doubles8, PairLanes>{c.density_i, c.density_j, c, c.coefficient},
+            sqrt_radius_factor, dt);
     }
 }
+
+#pragma GCC diagnostic pop
 
 } // namespace tdem::detail
 

@@ -1,7 +1,9 @@
 #include "tdem/contact/HertzMindlin.hpp"
 
 #include "tdem/contact/ContactParameters.hpp"
+#include "tdem/core/SimdDoubles.hpp"
 
+#include <array>
 #include <cmath>
 #include <gtest/gtest.h>
 #include <numbers>
@@ -241,6 +243,116 @@ TEST(HertzMindlin, ElasticEnergyHandValue) {
     EXPECT_NEAR(contactElasticEnergy(glass(), 2e-6, kRadius, {{0.0, 0.2, 0.0}, 2e-6}),
                 2.4845200e-6 + 9.6598e-9, 1e-13);
 }
+
+#ifdef TDEM_SIMD_DOUBLES8
+
+// The library's square root of eight lanes is an unmasked intrinsic that GCC 12 warns of
+// (bug 105593; see PairForceKernelAvx512.hpp).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+/// ContactConstants' fields in eight lanes: eight material pairs at once.
+struct ConstantLanes {
+    Doubles8 normal_factor;
+    Doubles8 shear_factor;
+    Doubles8 damping_ratio;
+    Doubles8 tangential_damping;
+    Doubles8 friction;
+};
+
+[[gnu::noinline]] ContactForce evaluateOne(const ContactConstants& c, const ContactKinematics& k,
+                                           double root, double dt, TangentialHistory& history) {
+    return hertzMindlin(c, k, root, dt, history);
+}
+
+[[gnu::noinline]] BasicContactForce<Doubles8>
+evaluateEight(const ConstantLanes& c, const BasicContactKinematics<Doubles8>& k,
+              const Doubles8& root, double dt, BasicTangentialHistory<Doubles8>& history) {
+    return hertzMindlin(c, k, root, dt, history);
+}
+
+TEST(HertzMindlin, EightLanesAreEightScalarCallsBitwise) {
+    // The vector pair loop runs the law's source for eight lanes; each lane must be what the
+    // scalar instantiation computes for its contact, bit for bit (every select of the law taken
+    // both ways across the lanes): loading, unloading, sticking, sliding, a cleared history, a
+    // separating contact (clamped normal force), and two materials alternating.
+    std::array<ContactKinematics, 8> k;
+    std::array<TangentialHistory, 8> h;
+    std::array<ContactConstants, 8> c;
+    for (std::size_t l = 0; l < 8; ++l) {
+        ContactParameters p = glass();
+        p.friction = l % 2 == 0 ? 0.3 : 0.5;
+        p.effective_modulus *= l % 2 == 0 ? 1.0 : 0.4;
+        c[l] = ContactConstants(p);
+        const double d = 1e-6 * (1.0 + 0.37 * static_cast<double>(l));
+        const Vec3 n = unit({0.3 + 0.1 * static_cast<double>(l), -0.5, 0.81});
+        const Vec3 v{0.021 * static_cast<double>(l), 0.013, l == 5 ? 3.0 : -0.034};
+        k[l] = {n, d, l == 6 ? n * 20.0 : v, kRadius, kMass};
+        const Vec3 spring = cross(n, Vec3{1.0, 0.2, 0.0}) * (l == 3 ? 5.0 : 0.01);
+        h[l] =
+            l == 2 ? TangentialHistory{} : TangentialHistory{spring, d * (l % 3 == 0 ? 1.3 : 0.8)};
+    }
+    const auto lanes = [](auto field) {
+        std::array<double, 8> values{};
+        for (std::size_t l = 0; l < 8; ++l) {
+            values[l] = field(l);
+        }
+        return Doubles8::load_unaligned(values.data());
+    };
+    const auto lanes3 = [&](auto field) {
+        return Lanes3<Doubles8>{lanes([&](std::size_t l) { return field(l).x; }),
+                                lanes([&](std::size_t l) { return field(l).y; }),
+                                lanes([&](std::size_t l) { return field(l).z; })};
+    };
+    const ConstantLanes c8{lanes([&](std::size_t l) { return c[l].normal_factor; }),
+                           lanes([&](std::size_t l) { return c[l].shear_factor; }),
+                           lanes([&](std::size_t l) { return c[l].damping_ratio; }),
+                           lanes([&](std::size_t l) { return c[l].tangential_damping; }),
+                           lanes([&](std::size_t l) { return c[l].friction; })};
+    const BasicContactKinematics<Doubles8> k8{
+        lanes3([&](std::size_t l) { return k[l].normal; }),
+        lanes([&](std::size_t l) { return k[l].overlap; }),
+        lanes3([&](std::size_t l) { return k[l].relative_velocity; }),
+        lanes([&](std::size_t l) { return k[l].effective_radius; }),
+        lanes([&](std::size_t l) { return k[l].effective_mass; })};
+    BasicTangentialHistory<Doubles8> h8{lanes3([&](std::size_t l) { return h[l].spring_force; }),
+                                        lanes([&](std::size_t l) { return h[l].overlap; })};
+    const Doubles8 root8 = sqrt(k8.effective_radius * k8.overlap);
+    const double dt = 1e-7;
+    const BasicContactForce<Doubles8> f8 = evaluateEight(c8, k8, root8, dt, h8);
+
+    int sliding = 0, unloading = 0, clamped = 0;
+    for (std::size_t l = 0; l < 8; ++l) {
+        TangentialHistory one = h[l];
+        const ContactForce f = evaluateOne(c[l], k[l], std::sqrt(kRadius * k[l].overlap), dt, one);
+        const auto lane = [&](const Lanes3<Doubles8>& v) {
+            return Vec3{v.x.get(l), v.y.get(l), v.z.get(l)};
+        };
+        expectBitwiseEqual(lane(f8.force), f.force);
+        expectBitwiseEqual(lane(f8.tangential), f.tangential);
+        EXPECT_EQ(f8.normal_force.get(l), f.normal_force);
+        expectBitwiseEqual(lane(h8.spring_force), one.spring_force);
+        EXPECT_EQ(h8.overlap.get(l), one.overlap);
+        sliding += norm(f.tangential) >= c[l].friction * f.normal_force * (1.0 - 1e-12);
+        unloading += k[l].overlap < h[l].overlap;
+        clamped += f.normal_force == 0.0;
+    }
+    EXPECT_GE(sliding, 2);
+    EXPECT_LE(sliding, 6);
+    EXPECT_GE(unloading, 2);
+    EXPECT_GE(clamped, 1);
+}
+
+#pragma GCC diagnostic pop
+
+#else
+
+TEST(HertzMindlin, EightLanesAreEightScalarCallsBitwise) {
+    GTEST_SKIP() << "this build has no AVX-512: the law is instantiated for double only";
+}
+
+#endif
 
 } // namespace
 } // namespace tdem

@@ -93,10 +93,12 @@ void expectSame(double a, double b, const std::string& what, std::size_t e) {
         << what << " of entry " << e << ": " << a << " vs " << b;
 }
 
-/// Entry e of two runs: force, torque axis and history.
-void expectSameEntry(const Outputs& a, const std::vector<TangentialHistory>& a_history,
-                     const Outputs& b, const std::vector<TangentialHistory>& b_history,
-                     std::size_t e, const std::string& run) {
+/// Entry e of two runs: force, torque axis and history. (Unused on a build without AVX-512.)
+[[maybe_unused]] void expectSameEntry(const Outputs& a,
+                                      const std::vector<TangentialHistory>& a_history,
+                                      const Outputs& b,
+                                      const std::vector<TangentialHistory>& b_history,
+                                      std::size_t e, const std::string& run) {
     expectSame(a.fx[e], b.fx[e], "force x " + run, e);
     expectSame(a.fy[e], b.fy[e], "force y " + run, e);
     expectSame(a.fz[e], b.fz[e], "force z " + run, e);
