@@ -45,6 +45,16 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
+# The lane type of the AVX-512 pair loop (core/SimdDoubles.hpp): xsimd, header only. Builds for
+# `avx2` or `none` never include it; `native` does where the machine has AVX-512.
+# (Its CMake package is not used: Debian's names xtl as a link dependency that is not installed.)
+include(CheckIncludeFileCXX)
+check_include_file_cxx(xsimd/xsimd.hpp TDEM_HAVE_XSIMD)
+if(NOT TDEM_HAVE_XSIMD AND TDEM_SIMD MATCHES "^(native|avx512)$")
+    message(FATAL_ERROR "TDEM_SIMD=${TDEM_SIMD} needs xsimd for the AVX-512 pair loop: install it "
+                        "(Debian: libxsimd-dev; scripts/install-deps) or configure with "
+                        "-DTDEM_SIMD=avx2 or none")
+endif()
 
 add_library(tdem_warnings INTERFACE)
 target_compile_options(tdem_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

@@ -81,8 +81,14 @@ void pairForceLoop(const PairForceArrays& a, const PairConductionArrays& heat,
     for (std::size_t e = 0; e < count; ++e) {
         const std::uint32_t i = owner[e];
         const std::uint32_t j = neighbor[e];
-        OneEntry io{a,         history + e, kHeat ? chunk_conductance + e : nullptr, e, i, j,
-                    radius[i], radius[j]};
+        OneEntry io{.a = a,
+                    .entry_history = history + e,
+                    .conductance = kHeat ? chunk_conductance + e : nullptr,
+                    .e = e,
+                    .i = i,
+                    .j = j,
+                    .radius_i = radius[i],
+                    .radius_j = radius[j]};
         const double density_i = kOneMaterial ? density[0] : density[type[i]];
         const double density_j = kOneMaterial ? density[0] : density[type[j]];
         const double g = !kHeat || kOneMaterial ? single_coefficient

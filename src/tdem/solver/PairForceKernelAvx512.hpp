@@ -2,9 +2,10 @@
 
 // The pair loop written out for AVX-512, eight entries per instruction: with one particle
 // material (the pair's constants broadcast) or several (gathered from the material tables per
-// entry). The formulas are not here: each group of eight entries runs pairGeometry() and
-// pairEntry() (PairForceKernelEntry.hpp, with hertzMindlin) instantiated for eight lanes
-// (core/SimdDoubles.hpp), the source the plain loop of PairForceKernel.hpp runs for one entry.
+// entry). The formulas are not here: each group of eight entries runs pairEntry()
+// (PairForceKernelEntry.hpp, with hertzMindlin) instantiated for eight lanes
+// (core/SimdDoubles.hpp) through EightEntries, the source the plain loop of PairForceKernel.hpp
+// runs for one entry through OneEntry.
 //
 // Why the gathers by hand: GCC vectorises the plain loop for one material, but it loads each
 // component of the six gathered vectors (x, v, w of i and of j) with its own scalar load and
@@ -231,14 +232,15 @@ void pairForceLoopAvx512(const PairForceArrays& a, const PairConductionArrays& h
         const __m256i j_index = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(j));
         // A gather's indices are signed: fine below 2^31 spheres per rank (600 GB of them).
         // (Masked, from zeros: the unmasked gather's start value is another of GCC 12's warnings.)
-        EightEntries io{a,
-                        i,
-                        j,
-                        history + e,
-                        kHeat ? heat.conductance + e : nullptr,
-                        e,
-                        Doubles8(_mm512_mask_i32gather_pd(zero, 0xff, i_index, a.radius, 8)),
-                        Doubles8(_mm512_mask_i32gather_pd(zero, 0xff, j_index, a.radius, 8))};
+        EightEntries io{
+            .a = a,
+            .i = i,
+            .j = j,
+            .histories = history + e,
+            .conductance = kHeat ? heat.conductance + e : nullptr,
+            .e = e,
+            .radius_i = Doubles8(_mm512_mask_i32gather_pd(zero, 0xff, i_index, a.radius, 8)),
+            .radius_j = Doubles8(_mm512_mask_i32gather_pd(zero, 0xff, j_index, a.radius, 8))};
         PairLanes c = single;
         if constexpr (!kOneMaterial) {
             c = gatherPairs<kHeat>(a, heat, table, i, j);

@@ -3,7 +3,6 @@
 #include "tdem/core/Error.hpp"
 
 #include <array>
-#include <cmath>
 #include <string_view>
 
 namespace tdem {
@@ -23,16 +22,10 @@ constexpr double contactRadiusFactor(ContactRadiusModel model) noexcept {
     return model == ContactRadiusModel::geometric ? 2.0 : 1.0;
 }
 
-/// a = sqrt(factor R* delta) [m], for `factor` = contactRadiusFactor(); T a double or a lane
-/// type (core/Simd.hpp). delta >= 0.
-template <class T>
-inline T contactRadius(double factor, const T& effective_radius, const T& overlap) noexcept {
-    using std::sqrt;
-    return sqrt(T(factor) * effective_radius * overlap);
-}
-
-/// The same radius from `contact_root` = sqrt(R* delta), taken once for the contact force too:
-/// sqrt(factor) times it (equal to contactRadius() to an ulp or two).
+/// The contact radius a = sqrt(factor R* delta) [m] (`sqrt_factor` = the root of
+/// contactRadiusFactor()) from `contact_root` = sqrt(R* delta), the root the contact force takes
+/// too: sqrt(factor) times it, equal to the direct root to an ulp or two. T a double or a lane
+/// type (core/Simd.hpp).
 template <class T>
 inline T contactRadiusFromRoot(double sqrt_factor, const T& contact_root) noexcept {
     return T(sqrt_factor) * contact_root;
