@@ -14,8 +14,8 @@ option(TDEM_BUILD_BENCH "Build the Google Benchmark kernels" ON)
 # The SIMD target, as GROMACS's GMX_SIMD: `native` tunes for the build machine (-march=native;
 # the contact pass's AVX-512 loop where the compiler then defines __AVX512F__), `avx512` and
 # `avx2` for a known instruction set (x86-64-v4, with the AVX-512 loop, and x86-64-v3), `none`
-# for no -march at all (the plain loop only, for packagers). A pair rounds the same in the plain
-# and the AVX-512 loop (-ffp-contract=off below; PairForceKernel's bitwise tests).
+# for no -march at all (the plain loop only, for packagers). Every target runs the same contact
+# law source; the results are the same bit for bit.
 set(TDEM_SIMD native CACHE STRING "SIMD target: native, avx512, avx2 or none")
 set_property(CACHE TDEM_SIMD PROPERTY STRINGS native avx512 avx2 none)
 if(DEFINED TDEM_NATIVE)
@@ -55,6 +55,16 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
+# The lane type of the AVX-512 pair loop (core/SimdDoubles.hpp): xsimd, header only. Builds for
+# `avx2` or `none` never include it; `native` does where the machine has AVX-512.
+# (Its CMake package is not used: Debian's names xtl as a link dependency that is not installed.)
+include(CheckIncludeFileCXX)
+check_include_file_cxx(xsimd/xsimd.hpp TDEM_HAVE_XSIMD)
+if(NOT TDEM_HAVE_XSIMD AND TDEM_SIMD MATCHES "^(native|avx512)$")
+    message(FATAL_ERROR "TDEM_SIMD=${TDEM_SIMD} needs xsimd for the AVX-512 pair loop: install it "
+                        "(Debian: libxsimd-dev; scripts/install-deps) or configure with "
+                        "-DTDEM_SIMD=avx2 or none")
+endif()
 
 add_library(tdem_warnings INTERFACE)
 target_compile_options(tdem_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

@@ -22,6 +22,15 @@ constexpr double contactRadiusFactor(ContactRadiusModel model) noexcept {
     return model == ContactRadiusModel::geometric ? 2.0 : 1.0;
 }
 
+/// The contact radius a = sqrt(factor R* delta) [m] (`sqrt_factor` = the root of
+/// contactRadiusFactor()) from `contact_root` = sqrt(R* delta), the root the contact force takes
+/// too: sqrt(factor) times it, equal to the direct root to an ulp or two. T a double or a lane
+/// type (core/Simd.hpp).
+template <class T>
+inline T contactRadiusFromRoot(double sqrt_factor, const T& contact_root) noexcept {
+    return T(sqrt_factor) * contact_root;
+}
+
 /// The model called `name` ("geometric" or "hertz"); throws tdem::Error listing both otherwise.
 ContactRadiusModel parseContactRadiusModel(std::string_view name, const ErrorContext& context = {});
 
