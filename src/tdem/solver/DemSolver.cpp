@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <limits>
 #include <omp.h>
+#include <span>
 #include <string>
 #include <variant>
 
@@ -454,10 +455,9 @@ void DemSolver::enableConduction(ContactConduction conduction) {
     }
     m_conduction.emplace(std::move(conduction));
     if (m_conduction->gas() != nullptr) {
-        const auto& r = m_particles.radius;
-        const auto largest = std::max_element(r.begin(), r.begin() + m_particles.localCount());
-        setListReach(m_conduction->listReach(
-            largest == r.begin() + m_particles.localCount() ? 0.0 : *largest));
+        const std::span<const double> local(m_particles.radius.data(), m_particles.localCount());
+        const auto largest = std::max_element(local.begin(), local.end());
+        setListReach(m_conduction->listReach(largest == local.end() ? 0.0 : *largest));
     }
 }
 
