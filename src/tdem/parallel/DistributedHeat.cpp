@@ -5,6 +5,7 @@
 #include "tdem/parallel/Distribute.hpp"
 #include "tdem/parallel/DistributedDem.hpp"
 #include "tdem/parallel/ParticlePacking.hpp"
+#include "tdem/solver/HeatStability.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -227,22 +228,14 @@ void DistributedHeat::finishStep(double dt, std::span<const double> booked) {
 
 void DistributedHeat::checkStability(double dt) {
     if (m_stable_dt < 0.0) {
-        double bound = std::numeric_limits<double>::infinity();
-        const auto total = m_graph.totalConductance();
-        for (std::size_t p = 0; p < m_particles.localCount(); ++p) {
-            if (total[p] > 0.0) {
-                bound = std::min(bound, m_capacity[p] / total[p]);
-            }
-        }
-        m_stable_dt = -m_comm.maxOf(-bound);
+        // Over the ghosts too: a ghost sees only its links to this rank's particles, so its
+        // bound is no lower than the one its owner finds, and the minimum over ranks is exact.
+        m_stable_dt = -m_comm.maxOf(-explicitStableTimeStep(m_graph, m_particles));
     }
     if (dt <= m_stable_dt) {
         return;
     }
-    const std::string message = fmt::format(
-        "explicit heat time step dt = {:.6g} s exceeds the stability bound min_i C_i / sum_j k_ij "
-        "= {:.6g} s; use dt <= {:.6g} s or an implicit solver",
-        dt, m_stable_dt, m_stable_dt);
+    const std::string message = unstableExplicitStepMessage(dt, m_stable_dt);
     if (m_settings.stability == StabilityPolicy::refuse) {
         throw Error(message);
     }

@@ -140,10 +140,7 @@ void HeatSolver::checkStability(const Particles& particles, const ConductanceGra
     if (dt <= bound) {
         return;
     }
-    const std::string message = fmt::format(
-        "explicit heat time step dt = {:.6g} s exceeds the stability bound min_i C_i / sum_j k_ij "
-        "= {:.6g} s; use dt <= {:.6g} s or an implicit solver",
-        dt, bound, bound);
+    const std::string message = unstableExplicitStepMessage(dt, bound);
     if (m_settings.stability == StabilityPolicy::refuse) {
         throw Error(message);
     }

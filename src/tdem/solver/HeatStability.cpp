@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <fmt/format.h>
 #include <limits>
 
 namespace tdem {
@@ -21,6 +22,13 @@ double explicitStableTimeStep(const ConductanceGraph& graph, const Particles& pa
         }
     }
     return bound;
+}
+
+std::string unstableExplicitStepMessage(double dt, double bound) {
+    return fmt::format(
+        "explicit heat time step dt = {:.6g} s exceeds the stability bound min_i C_i / sum_j k_ij "
+        "= {:.6g} s; use dt <= {:.6g} s or an implicit solver",
+        dt, bound, bound);
 }
 
 } // namespace tdem

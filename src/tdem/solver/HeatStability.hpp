@@ -2,6 +2,8 @@
 
 #include "tdem/thermal/ConductanceGraph.hpp"
 
+#include <string>
+
 namespace tdem {
 
 /// The explicit (forward Euler) time-step bound dt_max = min_i C_i / sum_j k_ij [s], the sum over
@@ -11,5 +13,8 @@ namespace tdem {
 /// Particles without conductances impose nothing: the result is +infinity for a network without
 /// links.
 double explicitStableTimeStep(const ConductanceGraph& graph, const Particles& particles);
+
+/// What a run is told when its explicit step `dt` exceeds `bound` (explicitStableTimeStep).
+std::string unstableExplicitStepMessage(double dt, double bound);
 
 } // namespace tdem
