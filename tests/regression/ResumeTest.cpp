@@ -27,7 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kCase = R"([material]
-youngs_modulus = 5.0e8
+youngs_modulus = 1.0e8
 [container]
 radius = 0.01
 height = 0.1
@@ -38,9 +38,9 @@ seed = 5
 [settle]
 max_time = 0.5
 min_time = 0.05
-kinetic_energy_per_particle = 1.0e-8
+kinetic_energy_per_particle = 1.0e-7
 [compress]
-plate_speed = 0.02
+plate_speed = 0.05
 target_pressures = [0.3e4, 1e4]
 [heat]
 duration = 100.0
@@ -48,7 +48,7 @@ dt = 0.01
 profile_times = [1.0, 50.0]
 [output]
 dir = "out"
-checkpoint_interval = 0.2
+checkpoint_steps = 2000
 )";
 
 std::string slurp(const fs::path& file) {
@@ -204,7 +204,7 @@ initial_temperature = 300.0
 // 128 + 15 as a shell reports a process ended by SIGTERM; --resume continues from it.
 TEST(KillAndResume, SigtermMidCompressionCheckpointsThenResumesBitForBit) {
     std::string sigterm_case = kCase;
-    const std::string periodic = "checkpoint_interval = 0.2\n";
+    const std::string periodic = "checkpoint_steps = 2000\n";
     sigterm_case.erase(sigterm_case.find(periodic), periodic.size());
     const auto sigterm = [](const fs::path& dir) {
         // Settling's last checkpoint is written as compression begins.
