@@ -35,9 +35,14 @@ def edited(text, *changes):
 # a whole run takes a fraction of a second.
 FALLING_BED = cpp_case("ShortRuns.hpp", "kFallingBedCase") + "[output]\nplots = false\n"
 
-# 150 spheres packed, compressed to three pressures and heated (TinyStudyTest's case), with a
-# shorter heat stage and no output but the files: every stage and output file in about a second.
+# 150 spheres packed, compressed to three pressures and heated (TinyStudyTest's case), softer
+# and pressed faster, with a shorter heat stage and no output but the files: every stage and
+# output file in about a second (these tests compare the two runs, not the bed's physics).
 TINY_STUDY = edited(cpp_case("TinyStudyTest.cpp", "tiny.toml"),
+                    ("youngs_modulus = 5.0e8", "youngs_modulus = 1.0e8"),
+                    ("kinetic_energy_per_particle = 1.0e-8",
+                     "kinetic_energy_per_particle = 1.0e-7"),
+                    ("plate_speed = 0.02", "plate_speed = 0.05"),
                     ('duration = "steady"\nmax_duration = 500.0', "duration = 5.0"),
                     ("profile_times = [0.5, 2.0, 5.0, 10.0]", "profile_times = [0.5, 2.0, 5.0]"),
                     ('dir = "out"\nvtk = true', "plots = false"))

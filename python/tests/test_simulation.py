@@ -135,12 +135,12 @@ def test_a_checkpoint_of_another_case_is_refused(tmp_path):
 
 
 def test_settle_compress_and_heat_run_on_the_bed(tmp_path):
-    case = tdem.Case.from_dict({"material": {"youngs_modulus": 5e8},
+    case = tdem.Case.from_dict({"material": {"youngs_modulus": 1e8},
                                 "container": {"radius": 0.01, "height": 0.1},
                                 "particles": {"count": 150, "seed": 3},
                                 "settle": {"max_time": 0.5, "min_time": 0.05,
-                                           "kinetic_energy_per_particle": 1e-8},
-                                "compress": {"plate_speed": 0.02},
+                                           "kinetic_energy_per_particle": 1e-7},
+                                "compress": {"plate_speed": 0.05},
                                 "heat": {"duration": 1.0, "profile_times": [0.5, 1.0]}})
     sim = tdem.Simulation(case, threads=1)
     settled = sim.settle()
@@ -157,7 +157,7 @@ def test_settle_compress_and_heat_run_on_the_bed(tmp_path):
 
 
 def test_contacts_carry_hertz_forces_and_conductances():
-    sim = tdem.Simulation(tdem.Case.from_dict({"material": {"youngs_modulus": 5e8},
+    sim = tdem.Simulation(tdem.Case.from_dict({"material": {"youngs_modulus": 1e8},
                                                "container": {"radius": 0.01, "height": 0.1},
                                                "particles": {"count": 150, "seed": 3},
                                                "settle": {"max_time": 0.2, "min_time": 0.05}}),
@@ -167,7 +167,7 @@ def test_contacts_carry_hertz_forces_and_conductances():
     assert len(c) > 100 and np.all(c["overlap"] > 0) and np.all(c["conductance"] > 0)
     r = sim.particles.radius
     r_eff = r[c["i"]] * r[c["j"]] / (r[c["i"]] + r[c["j"]])
-    e_star = 5e8 / (2.0 * (1.0 - 0.2 ** 2))  # two spheres of E = 5e8 Pa, Poisson ratio 0.2
+    e_star = 1e8 / (2.0 * (1.0 - 0.2 ** 2))  # two spheres of E = 1e8 Pa, Poisson ratio 0.2
     hertz = 4.0 / 3.0 * e_star * np.sqrt(r_eff) * c["overlap"] ** 1.5
     assert np.allclose(c["normal_force"], hertz, rtol=1e-12, atol=0.0)
     t = sim.particles.temperature

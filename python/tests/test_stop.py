@@ -15,7 +15,7 @@ from conftest import cpp_case, edited
 # ResumeTest's case (150 spheres: settle, compress to two targets, heat) without its periodic
 # checkpoints: the first checkpoint is settling's last, written as compression begins.
 STOPPED_CASE = edited(cpp_case("ResumeTest.cpp", "kCase"),
-                      ("checkpoint_interval = 0.2\n", "plots = false\n"))
+                      ("checkpoint_steps = 2000\n", "plots = false\n"))
 
 
 def interrupt_when_settled(checkpoints, done):
