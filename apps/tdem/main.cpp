@@ -134,6 +134,11 @@ int main(int argc, char** argv) {
                      "pass's path for several materials, same physics (default 1)")
         ->check(CLI::Range(1, 1000));
 
+    std::string bench_grid;
+    bench->add_option("--grid", bench_grid,
+                      "under mpirun: force the decomposition's grid, PxQxR (default: chosen "
+                      "from the bed's extent)");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -145,6 +150,9 @@ int main(int argc, char** argv) {
                 if (name == bench_sum_order) {
                     bench_options.sum_order = order;
                 }
+            }
+            if (!bench_grid.empty()) {
+                bench_options.grid = tdem::parseGridShape(bench_grid, "--grid");
             }
             return tdem::benchmarkCommand(bench_options);
         }

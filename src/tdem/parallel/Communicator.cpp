@@ -3,6 +3,7 @@
 #include "tdem/core/Error.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -13,8 +14,47 @@
 
 namespace tdem {
 
+namespace {
+
+/// The process's traffic (Communicator::traffic): atomic, as a call may come from any thread.
+struct TrafficCounters {
+    std::atomic<std::uint64_t> messages{0};
+    std::atomic<std::uint64_t> message_bytes{0};
+    std::atomic<std::uint64_t> collectives{0};
+    std::atomic<std::uint64_t> collective_bytes{0};
+};
+
+TrafficCounters& counters() noexcept {
+    static TrafficCounters the_counters;
+    return the_counters;
+}
+
+} // namespace
+
+CommTraffic Communicator::traffic() noexcept {
+    const TrafficCounters& c = counters();
+    return {c.messages.load(std::memory_order_relaxed),
+            c.message_bytes.load(std::memory_order_relaxed),
+            c.collectives.load(std::memory_order_relaxed),
+            c.collective_bytes.load(std::memory_order_relaxed)};
+}
+
 #ifdef TDEM_MPI
 namespace {
+
+/// Books `calls` collective calls into which this rank put `bytes`.
+void countCollective(std::uint64_t calls, std::uint64_t bytes) noexcept {
+    counters().collectives.fetch_add(calls, std::memory_order_relaxed);
+    counters().collective_bytes.fetch_add(bytes, std::memory_order_relaxed);
+}
+
+/// Books one message of `bytes` to rank `to` (none when `to` < 0: MPI_PROC_NULL).
+void countMessage(int to, std::uint64_t bytes) noexcept {
+    if (to >= 0) {
+        counters().messages.fetch_add(1, std::memory_order_relaxed);
+        counters().message_bytes.fetch_add(bytes, std::memory_order_relaxed);
+    }
+}
 
 bool mpiInitialised() noexcept {
     int initialised = 0;
@@ -62,6 +102,7 @@ double Communicator::maxOf(double value) const {
         return value;
     }
     double result = value;
+    countCollective(1, sizeof(value));
     MPI_Allreduce(&value, &result, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
     return result;
 }
@@ -69,6 +110,7 @@ double Communicator::maxOf(double value) const {
 std::vector<std::uint64_t> Communicator::sumOf(std::span<const std::uint64_t> values) const {
     std::vector<std::uint64_t> result(values.begin(), values.end());
     if (m_size > 1 && !values.empty()) {
+        countCollective(1, values.size_bytes());
         MPI_Allreduce(values.data(), result.data(), checkedCount(values.size()), MPI_UINT64_T,
                       MPI_SUM, MPI_COMM_WORLD);
     }
@@ -80,6 +122,7 @@ std::vector<double> Communicator::allGather(std::span<const double> values) cons
     if (m_size == 1) {
         std::copy(values.begin(), values.end(), result.begin());
     } else if (!values.empty()) {
+        countCollective(1, values.size_bytes());
         MPI_Allgather(values.data(), checkedCount(values.size()), MPI_DOUBLE, result.data(),
                       checkedCount(values.size()), MPI_DOUBLE, MPI_COMM_WORLD);
     }
@@ -97,6 +140,9 @@ std::vector<Bytes> Communicator::allToAll(const std::vector<Bytes>& out) const {
         send.insert(send.end(), out[r].begin(), out[r].end());
     }
     std::vector<int> receive_counts(out.size());
+    // What leaves this rank: its counts and every part but its own.
+    countCollective(2, send_counts.size() * sizeof(int) + send.size() -
+                           out[static_cast<std::size_t>(m_rank)].size());
     MPI_Alltoall(send_counts.data(), 1, MPI_INT, receive_counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
     std::size_t send_total = 0;
     std::size_t receive_total = 0;
@@ -121,6 +167,8 @@ Bytes Communicator::sendReceive(std::span<const std::byte> out, int to, int from
     std::uint64_t in_size = 0;
     const int dest = to < 0 ? MPI_PROC_NULL : to;
     const int source = from < 0 ? MPI_PROC_NULL : from;
+    countMessage(to, sizeof(out_size));
+    countMessage(to, out.size());
     MPI_Sendrecv(&out_size, 1, MPI_UINT64_T, dest, kSizeTag, &in_size, 1, MPI_UINT64_T, source,
                  kSizeTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     Bytes in(source == MPI_PROC_NULL ? 0 : in_size);
@@ -135,6 +183,7 @@ Bytes Communicator::sendReceive(std::span<const std::byte> out, int to, int from
     constexpr int kKnownTag = 3;
     const int source = from < 0 ? MPI_PROC_NULL : from;
     Bytes in(source == MPI_PROC_NULL ? 0 : in_size);
+    countMessage(to, out.size());
     MPI_Sendrecv(out.data(), checkedCount(out.size()), MPI_BYTE, to < 0 ? MPI_PROC_NULL : to,
                  kKnownTag, in.data(), checkedCount(in.size()), MPI_BYTE, source, kKnownTag,
                  MPI_COMM_WORLD, MPI_STATUS_IGNORE);
@@ -147,6 +196,7 @@ std::vector<Bytes> Communicator::gatherToRoot(std::span<const std::byte> mine) c
     }
     const int count = checkedCount(mine.size());
     std::vector<int> counts(m_rank == 0 ? static_cast<std::size_t>(m_size) : 0);
+    countCollective(2, m_rank == 0 ? 0 : sizeof(count) + mine.size()); // rank 0 keeps its own
     MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
     std::size_t total = 0;
     const std::vector<int> at = displacements(counts, total);
@@ -165,6 +215,7 @@ Bytes Communicator::broadcast(Bytes data) const {
         return data;
     }
     std::uint64_t size = data.size();
+    countCollective(2, m_rank == 0 ? sizeof(size) + size : 0); // only the root sends
     MPI_Bcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
     data.resize(size);
     MPI_Bcast(data.data(), checkedCount(data.size()), MPI_BYTE, 0, MPI_COMM_WORLD);

@@ -10,6 +10,22 @@ namespace tdem {
 /// A byte buffer for messages between ranks.
 using Bytes = std::vector<std::byte>;
 
+/// What this process has sent so far, by every Communicator of it together: the point-to-point
+/// messages to another rank and their bytes, and the collective calls with the bytes this rank
+/// put into them (what `tdem bench` reports per step under MPI: the decomposition's traffic).
+struct CommTraffic {
+    std::uint64_t messages = 0;
+    std::uint64_t message_bytes = 0;
+    std::uint64_t collectives = 0;
+    std::uint64_t collective_bytes = 0;
+
+    /// The traffic since `before`, a reading of this process taken earlier.
+    CommTraffic since(const CommTraffic& before) const noexcept {
+        return {messages - before.messages, message_bytes - before.message_bytes,
+                collectives - before.collectives, collective_bytes - before.collective_bytes};
+    }
+};
+
 /// The ranks of a run and the few collective operations the decomposition needs: a thin wrapper
 /// of MPI_COMM_WORLD in an MPI build (TDEM_MPI), one rank otherwise, so that the same code runs
 /// in both. Every call is collective (all ranks call it, in the same order) unless it says
@@ -25,6 +41,8 @@ public:
     int size() const noexcept { return m_size; }
     /// True in an MPI build with MPI initialised (even on one rank).
     static bool usesMpi() noexcept;
+    /// This process's traffic since it started (zero in a serial build or on one rank).
+    static CommTraffic traffic() noexcept;
 
     /// The largest of every rank's `value`.
     double maxOf(double value) const;

@@ -10,6 +10,7 @@
 #include "tdem/workflow/Progress.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <chrono>
 #include <fmt/format.h>
@@ -84,7 +85,15 @@ void enableBenchHeat(DemSolver& solver, const std::string& gas) {
         ContactConduction(conductance, solver.materials(), std::move(conditions), 1));
 }
 
+/// One rank's share of a distributed run and what it sent during the timed steps.
+struct RankTraffic {
+    double local = 0.0;
+    double ghosts = 0.0;
+    CommTraffic sent;
+};
+
 struct Repeat {
+    std::vector<RankTraffic> ranks; // under MPI, by rank
     double seconds = 0.0;
     std::uint64_t checksum = 0;
     double contacts_per_particle = 0.0;
@@ -143,6 +152,47 @@ Repeat runOnce(const DenseBed& bed, double dt, const BenchmarkOptions& options) 
     return r;
 }
 
+/// Every rank's share (local particles and ghosts, `mine` being this rank's) and traffic, by
+/// rank, on every rank.
+std::vector<RankTraffic> everyRanksTraffic(const Communicator& comm, const Particles& mine,
+                                           const CommTraffic& sent) {
+    const std::size_t local = mine.localCount();
+    const std::array<double, 6> values{static_cast<double>(local),
+                                       static_cast<double>(mine.size() - local),
+                                       static_cast<double>(sent.messages),
+                                       static_cast<double>(sent.message_bytes),
+                                       static_cast<double>(sent.collectives),
+                                       static_cast<double>(sent.collective_bytes)};
+    const std::vector<double> all = comm.allGather(values);
+    std::vector<RankTraffic> ranks(static_cast<std::size_t>(comm.size()));
+    for (std::size_t k = 0; k < ranks.size(); ++k) {
+        const double* v = all.data() + k * values.size();
+        const auto count = [](double x) { return static_cast<std::uint64_t>(x); };
+        ranks[k] = {v[0], v[1], {count(v[2]), count(v[3]), count(v[4]), count(v[5])}};
+    }
+    return ranks;
+}
+
+/// The ranks' shares and traffic per step (docs/performance.md, "MPI"): what a scaling model of
+/// the decomposition starts from.
+void printTraffic(std::FILE* out, const std::vector<RankTraffic>& ranks, std::uint64_t steps) {
+    fmt::print(out, "{:>10} {:>9} {:>8} {:>8} {:>10} {:>10} {:>8} {:>12} {:>12}\n", "rank", "local",
+               "ghosts", "g/local", "messages", "bytes", "B/local", "collectives", "coll. bytes");
+    const double per_step = 1.0 / static_cast<double>(std::max<std::uint64_t>(steps, 1));
+    for (std::size_t k = 0; k < ranks.size(); ++k) {
+        const RankTraffic& t = ranks[k];
+        const double bytes = static_cast<double>(t.sent.message_bytes) * per_step;
+        fmt::print(out,
+                   "{:>10} {:>9.0f} {:>8.0f} {:>8.3f} {:>10.2f} {:>10.0f} {:>8.2f} {:>12.2f} "
+                   "{:>12.1f}\n",
+                   k, t.local, t.ghosts, t.ghosts / std::max(t.local, 1.0),
+                   static_cast<double>(t.sent.messages) * per_step, bytes,
+                   bytes / std::max(t.local, 1.0),
+                   static_cast<double>(t.sent.collectives) * per_step,
+                   static_cast<double>(t.sent.collective_bytes) * per_step);
+    }
+}
+
 /// runOnce() as one rank of a distributed run (parallel/DistributedDem): the time from a common
 /// start to the last rank's end; the checksum, contacts and energy of the gathered bed in id
 /// order; entries and bytes summed over the ranks (a pair across a cut is listed on both).
@@ -163,16 +213,22 @@ Repeat runOnceDistributed(const DenseBed& bed, double dt, const BenchmarkOptions
         decomposition.list_reach = gas && largest != p.radius.end() ? gas->cutoff * *largest : 0.0;
     }
     settings.sum_order = sumOrderFor(options.sum_order, Communicator{}.size());
-    DistributedDem run(p, bed.walls, materials, settings, std::nullopt, decomposition);
+    std::optional<DomainGrid> grid;
+    if (options.grid) {
+        grid = decompositionFor(p, Communicator{}.size(), options.grid, 0.0);
+    }
+    DistributedDem run(p, bed.walls, materials, settings, grid, decomposition);
     if (options.heat) {
         enableBenchHeat(run.solver(), options.gas);
     }
     const Communicator& comm = run.communicator();
     const std::size_t builds_before = run.solver().neighbors().builds();
     comm.maxOf(0.0); // every rank starts the clock together
+    const CommTraffic before = Communicator::traffic();
     const auto start = std::chrono::steady_clock::now();
     run.solver().run(options.steps);
     Repeat r;
+    r.ranks = everyRanksTraffic(comm, run.particles(), Communicator::traffic().since(before));
     r.seconds = comm.maxOf(secondsSince(start));
     r.rebuilds = run.solver().neighbors().builds() - builds_before;
     const GatheredBed whole(run, GatherTo::every_rank); // each rank reports the same numbers
@@ -246,6 +302,12 @@ std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::
     }
     const std::vector<int> threads = threadCounts(options);
     const int ranks = Communicator().size();
+    if (options.grid && options.grid->count() != ranks) {
+        throw Error(fmt::format("bench --grid {}: {} sub-domains for {} rank(s); run under "
+                                "mpirun -np {}, or give a grid whose product is the rank count",
+                                options.grid->text(), options.grid->count(), ranks,
+                                options.grid->count()));
+    }
     const int threads_before = omp_get_max_threads();
     std::vector<BenchmarkResult> results;
     for (const std::size_t count : options.particles) {
@@ -316,6 +378,9 @@ std::vector<BenchmarkResult> runBenchmark(const BenchmarkOptions& options, std::
                 r.particles, r.threads, r.particle_steps_per_second, r.contacts_per_particle,
                 r.rebuilds, r.bytes_per_particle, r.kinetic_energy, r.checksum,
                 r.entries_per_particle, r.repeats_agree ? "" : " (repeats differ)");
+            if (ranks > 1) {
+                printTraffic(out, repeats.front().ranks, options.steps);
+            }
             std::fflush(out);
             results.push_back(r);
         }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "tdem/parallel/DomainGrid.hpp"
 #include "tdem/solver/SumOrder.hpp"
 #include "tdem/workflow/DenseBed.hpp"
 
@@ -35,6 +36,9 @@ struct BenchmarkOptions {
     std::size_t materials = 1;
     /// The contact pass's sum order (SumOrder); absent: sumOrderFor the rank count.
     std::optional<SumOrder> sum_order;
+    /// Under MPI, the decomposition's grid (its product the rank count); absent: chosen from the
+    /// bed's extent (decompositionFor).
+    std::optional<GridShape> grid;
     /// The bed to make (default: the paper's); its count is replaced by each of `particles`.
     DenseBedSpec bed_spec;
 };
