@@ -89,6 +89,7 @@ void enableBenchHeat(DemSolver& solver, const std::string& gas) {
 struct RankTraffic {
     double local = 0.0;
     double ghosts = 0.0;
+    double entries = 0.0; ///< the rank's pair list entries (its pair work)
     CommTraffic sent;
 };
 
@@ -154,11 +155,13 @@ Repeat runOnce(const DenseBed& bed, double dt, const BenchmarkOptions& options) 
 
 /// Every rank's share (local particles and ghosts, `mine` being this rank's) and traffic, by
 /// rank, on every rank.
-std::vector<RankTraffic> everyRanksTraffic(const Communicator& comm, const Particles& mine,
+std::vector<RankTraffic> everyRanksTraffic(const Communicator& comm, const DistributedDem& run,
                                            const CommTraffic& sent) {
+    const Particles& mine = run.particles();
     const std::size_t local = mine.localCount();
-    const std::array<double, 6> values{static_cast<double>(local),
+    const std::array<double, 7> values{static_cast<double>(local),
                                        static_cast<double>(mine.size() - local),
+                                       static_cast<double>(run.solver().neighbors().pairEntries()),
                                        static_cast<double>(sent.messages),
                                        static_cast<double>(sent.message_bytes),
                                        static_cast<double>(sent.collectives),
@@ -168,24 +171,25 @@ std::vector<RankTraffic> everyRanksTraffic(const Communicator& comm, const Parti
     for (std::size_t k = 0; k < ranks.size(); ++k) {
         const double* v = all.data() + k * values.size();
         const auto count = [](double x) { return static_cast<std::uint64_t>(x); };
-        ranks[k] = {v[0], v[1], {count(v[2]), count(v[3]), count(v[4]), count(v[5])}};
+        ranks[k] = {v[0], v[1], v[2], {count(v[3]), count(v[4]), count(v[5]), count(v[6])}};
     }
     return ranks;
 }
 
-/// The ranks' shares and traffic per step (docs/performance.md, "MPI"): what a scaling model of
-/// the decomposition starts from.
+/// The ranks' shares (particles, ghosts, list entries) and traffic per step (docs/performance.md,
+/// "MPI"): what a scaling model of the decomposition starts from.
 void printTraffic(std::FILE* out, const std::vector<RankTraffic>& ranks, std::uint64_t steps) {
-    fmt::print(out, "{:>10} {:>9} {:>8} {:>8} {:>10} {:>10} {:>8} {:>12} {:>12}\n", "rank", "local",
-               "ghosts", "g/local", "messages", "bytes", "B/local", "collectives", "coll. bytes");
+    fmt::print(out, "{:>10} {:>9} {:>8} {:>8} {:>10} {:>10} {:>10} {:>8} {:>12} {:>12}\n", "rank",
+               "local", "ghosts", "g/local", "entries", "messages", "bytes", "B/local",
+               "collectives", "coll. bytes");
     const double per_step = 1.0 / static_cast<double>(std::max<std::uint64_t>(steps, 1));
     for (std::size_t k = 0; k < ranks.size(); ++k) {
         const RankTraffic& t = ranks[k];
         const double bytes = static_cast<double>(t.sent.message_bytes) * per_step;
         fmt::print(out,
-                   "{:>10} {:>9.0f} {:>8.0f} {:>8.3f} {:>10.2f} {:>10.0f} {:>8.2f} {:>12.2f} "
-                   "{:>12.1f}\n",
-                   k, t.local, t.ghosts, t.ghosts / std::max(t.local, 1.0),
+                   "{:>10} {:>9.0f} {:>8.0f} {:>8.3f} {:>10.0f} {:>10.2f} {:>10.0f} {:>8.2f} "
+                   "{:>12.2f} {:>12.1f}\n",
+                   k, t.local, t.ghosts, t.ghosts / std::max(t.local, 1.0), t.entries,
                    static_cast<double>(t.sent.messages) * per_step, bytes,
                    bytes / std::max(t.local, 1.0),
                    static_cast<double>(t.sent.collectives) * per_step,
@@ -228,7 +232,7 @@ Repeat runOnceDistributed(const DenseBed& bed, double dt, const BenchmarkOptions
     const auto start = std::chrono::steady_clock::now();
     run.solver().run(options.steps);
     Repeat r;
-    r.ranks = everyRanksTraffic(comm, run.particles(), Communicator::traffic().since(before));
+    r.ranks = everyRanksTraffic(comm, run, Communicator::traffic().since(before));
     r.seconds = comm.maxOf(secondsSince(start));
     r.rebuilds = run.solver().neighbors().builds() - builds_before;
     const GatheredBed whole(run, GatherTo::every_rank); // each rank reports the same numbers
