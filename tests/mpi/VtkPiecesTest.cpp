@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <exception>
 #include <filesystem>
+#include <fmt/format.h>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <map>
@@ -222,6 +223,53 @@ TEST(MpiVtkPieces, ThePiecesJoinedHoldTheOneFileFrameTextForText) {
     if (comm.rank() == 0) {
         EXPECT_EQ(counts.size(), static_cast<std::size_t>(comm.size()));
         EXPECT_EQ(std::count(counts.begin(), counts.end(), 0U), 0) << "every rank owns a share";
+    }
+}
+
+// A stage resumed from a checkpoint at t1 goes on with its series in pieces: rank 0 reads the
+// .pvd and keeps the frames up to t1, and every rank numbers the next frame as rank 0 does. A rank
+// that numbered it alone (from 0) would write its piece into frame 0's folder, and frame 2 (the
+// one written after the checkpoint, replaced) would keep that rank's old piece.
+TEST(MpiVtkPieces, AResumedSeriesNumbersTheNextFrameAlikeOnEveryRank) {
+    const Communicator comm;
+    const std::filesystem::path dir = piecesFolder(comm).string() + "-resumed";
+    if (comm.rank() == 0) {
+        std::filesystem::remove_all(dir);
+    }
+    DistributedDem run(piecesBed(), test::floorAtZero(), {Material{}},
+                       test::smallBedSettings(kPiecesRadius));
+    BedView view(run);
+    double checkpoint_time = 0.0;
+    {
+        StageOutput killed = openStageOutput(view, dir, Frames::pieces);
+        for (int frame = 0; frame < 3; ++frame) {
+            run.solver().run(20);
+            writeFrame(view, killed);
+            checkpoint_time = frame == 1 ? view.time() : checkpoint_time;
+        }
+    }
+    run.solver().run(20);
+    StageOutput resumed = openStageOutput(view, dir, Frames::pieces);
+    resumed.resumeAt(comm, checkpoint_time);
+    writeFrame(view, resumed);
+    if (comm.rank() == 0) {
+        const std::vector<VtkFrame> frames =
+            pvdFrames(piecesReadText(dir / "frames.pvd"), "frames.pvd");
+        ASSERT_EQ(frames.size(), 3U);
+        EXPECT_EQ(frames[1].time, checkpoint_time);
+        EXPECT_EQ(frames[2].file, "frames_000002.pvtp");
+        EXPECT_EQ(frames[2].time, view.time());
+        for (int r = 0; r < comm.size(); ++r) {
+            const std::string piece = "frames_000002_" + std::to_string(r) + ".vtp";
+            EXPECT_EQ(parsePiece(dir / "frames_000002" / piece).arrays["TIME"],
+                      std::vector<std::string>{fmt::format("{:.17g}", view.time())})
+                << piece << " is not the resumed frame's";
+        }
+        EXPECT_FALSE(std::filesystem::exists(dir / "frames_000003"));
+    }
+    comm.maxOf(0.0); // rank 0 has read every file
+    if (comm.rank() == 0) {
+        std::filesystem::remove_all(dir);
     }
 }
 

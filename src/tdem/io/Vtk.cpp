@@ -5,10 +5,12 @@
 #include "tdem/io/Numbers.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <fmt/format.h>
 #include <fstream>
-#include <regex>
+#include <optional>
 #include <sstream>
+#include <utility>
 
 namespace tdem {
 namespace {
@@ -163,6 +165,65 @@ std::string pvdText(const std::vector<VtkFrame>& frames) {
     return out + "  </Collection>\n</VTKFile>\n";
 }
 
+namespace {
+
+/// The value of attribute `name` in the tag `tag` (the text between '<' and '>'), its entities
+/// (those xmlAttribute() writes) replaced; nothing if the tag has none.
+std::optional<std::string> attributeOf(std::string_view tag, std::string_view name) {
+    const std::string key = fmt::format(" {}=\"", name);
+    const std::size_t start = tag.find(key);
+    if (start == std::string_view::npos) {
+        return std::nullopt;
+    }
+    const std::size_t from = start + key.size();
+    const std::size_t end = tag.find('"', from);
+    if (end == std::string_view::npos) {
+        return std::nullopt;
+    }
+    constexpr std::pair<std::string_view, char> kEntities[] = {
+        {"&amp;", '&'}, {"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}};
+    std::string value;
+    for (std::size_t k = from; k < end; ++k) {
+        const auto entity =
+            std::find_if(std::begin(kEntities), std::end(kEntities),
+                         [&](const auto& e) { return tag.substr(k).starts_with(e.first); });
+        if (entity != std::end(kEntities)) {
+            value += entity->second;
+            k += entity->first.size() - 1;
+        } else {
+            value += tag[k];
+        }
+    }
+    return value;
+}
+
+} // namespace
+
+std::vector<VtkFrame> pvdFrames(std::string_view text, const std::string& source) {
+    // Read by hand, not with std::regex (whose matcher recurses per character): each DataSet
+    // tag, with its timestep and file.
+    std::vector<VtkFrame> frames;
+    const std::string_view open = "<DataSet ";
+    for (std::size_t at = text.find(open); at != std::string_view::npos;
+         at = text.find(open, at + open.size())) {
+        const std::size_t close = text.find('>', at);
+        const std::string_view tag =
+            text.substr(at, close == std::string_view::npos ? close : close - at);
+        const std::optional<std::string> timestep = attributeOf(tag, "timestep");
+        const std::optional<std::string> file = attributeOf(tag, "file");
+        const std::optional<double> time = timestep ? parseDouble(*timestep) : std::nullopt;
+        if (!time || !file || close == std::string_view::npos) {
+            throw Error(ErrorContext{source, 0, ""},
+                        fmt::format("cannot resume the VTK series: DataSet {} has no readable "
+                                    "timestep and file (delete the .pvd to start the series "
+                                    "again)",
+                                    frames.size() + 1));
+        }
+        frames.push_back({*time, *file});
+    }
+    return frames;
+}
+
 VtkSeries::VtkSeries(std::filesystem::path dir, std::string name)
     : m_dir(std::move(dir)), m_name(std::move(name)) {}
 
@@ -214,31 +275,37 @@ void VtkSeries::countIndex(double time) {
     addFrame(time, nextFrame() + ".pvtp", false);
 }
 
+void VtkSeries::continueWith(std::vector<VtkFrame> frames) {
+    // Frame files are numbered in order: go on after the highest one listed, so none is reused.
+    const std::string prefix = m_name + "_";
+    m_next_index = frames.size();
+    for (const VtkFrame& frame : frames) {
+        const std::string_view file = frame.file;
+        if (!file.starts_with(prefix)) {
+            continue;
+        }
+        std::size_t number = 0;
+        const std::string_view digits = file.substr(prefix.size());
+        const auto [end, error] =
+            std::from_chars(digits.data(), digits.data() + digits.size(), number);
+        if (error == std::errc{} && end != digits.data()) {
+            m_next_index = std::max(m_next_index, number + 1);
+        }
+    }
+    m_frames = std::move(frames);
+}
+
 std::size_t VtkSeries::resumeAt(double time) {
-    m_frames.clear();
-    m_next_index = 0;
-    std::ifstream in(pvdPath());
+    continueWith({});
+    std::ifstream in(pvdPath(), std::ios::binary);
     if (!in) {
         return 0;
     }
     std::ostringstream text;
     text << in.rdbuf();
-    // Only .pvd files this class wrote are resumed, so their one-line DataSet form is known.
-    static const std::regex dataset(R"re(<DataSet timestep="([^"]*)"[^>]*file="([^"]*)")re");
-    const std::string content = text.str();
-    for (auto it = std::sregex_iterator(content.begin(), content.end(), dataset);
-         it != std::sregex_iterator(); ++it) {
-        const std::optional<double> t = parseDouble((*it)[1].str());
-        if (!t) {
-            throw Error(ErrorContext{pvdPath().string(), 0, ""},
-                        "cannot resume the VTK series: a DataSet has an unreadable timestep");
-        }
-        if (*t <= time) {
-            m_frames.push_back({*t, (*it)[2].str()});
-        }
-    }
-    // Frame files are numbered in order; continue after the highest kept so none is reused.
-    m_next_index = m_frames.size();
+    std::vector<VtkFrame> kept = pvdFrames(text.str(), pvdPath().string());
+    std::erase_if(kept, [&](const VtkFrame& frame) { return !(frame.time <= time); });
+    continueWith(std::move(kept));
     return m_frames.size();
 }
 

@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace tdem {
@@ -34,6 +35,10 @@ struct VtkFrame {
 
 /// The .pvd text listing `frames`.
 std::string pvdText(const std::vector<VtkFrame>& frames);
+
+/// The frames a .pvd text lists (pvdText's form), in its order; `source` names it in the error
+/// thrown (tdem::Error) for a DataSet without a readable timestep and file.
+std::vector<VtkFrame> pvdFrames(std::string_view text, const std::string& source);
 
 /// A time series of frames in one folder: `<dir>/<name>_<000000>.vtp` and `<dir>/<name>.pvd`.
 /// The .pvd is rewritten (atomically) after each frame, so it is valid while the run goes on and
@@ -63,6 +68,9 @@ public:
     /// For --resume: keeps the frames of an existing .pvd with time <= `time` (none if there
     /// is no .pvd yet), so appended frames continue the series. Returns how many were kept.
     std::size_t resumeAt(double time);
+    /// Takes `frames` as the series so far (the frames another rank's resumeAt() kept): the next
+    /// frame is numbered after the highest of their files' numbers.
+    void continueWith(std::vector<VtkFrame> frames);
 
     const std::vector<VtkFrame>& frames() const noexcept { return m_frames; }
     std::filesystem::path pvdPath() const { return m_dir / (m_name + ".pvd"); }

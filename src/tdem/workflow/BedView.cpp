@@ -116,13 +116,7 @@ void BedView::together(const std::function<void()>& check) const {
         check();
         return;
     }
-    std::string message;
-    try {
-        check();
-    } catch (const Error& e) {
-        message = e.what();
-    }
-    agreeOn(m_comm, message);
+    onEveryRank(m_comm, check);
 }
 
 void onFirstRank(const Communicator& comm, const std::function<void()>& write) {
@@ -139,6 +133,20 @@ void onFirstRank(const Communicator& comm, const std::function<void()>& write) {
         } catch (const std::filesystem::filesystem_error& e) {
             message = e.what();
         }
+    }
+    agreeOn(comm, message);
+}
+
+void onEveryRank(const Communicator& comm, const std::function<void()>& check) {
+    if (comm.size() == 1) {
+        check();
+        return;
+    }
+    std::string message;
+    try {
+        check();
+    } catch (const Error& e) {
+        message = e.what();
     }
     agreeOn(comm, message);
 }

@@ -75,4 +75,8 @@ private:
 /// rank `write` runs as it is. Collective.
 void onFirstRank(const Communicator& comm, const std::function<void()>& write);
 
+/// BedView::together() with no bed: runs `check` on every rank of `comm`; where it throws a
+/// tdem::Error on some, the error of the lowest such rank is thrown on every rank. Collective.
+void onEveryRank(const Communicator& comm, const std::function<void()>& check);
+
 } // namespace tdem

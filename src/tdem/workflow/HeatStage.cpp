@@ -20,6 +20,7 @@
 #include "tdem/solver/HeatSteady.hpp"
 #include "tdem/thermal/ConductanceGraph.hpp"
 #include "tdem/thermal/WallPath.hpp"
+#include "tdem/workflow/HeatFrames.hpp"
 #include "tdem/workflow/HeatShare.hpp"
 #include "tdem/workflow/StopSignal.hpp"
 
@@ -83,6 +84,7 @@ struct TransientInputs {
     std::size_t top;                          ///< the plate's
     double probe_steady;                      ///< the probe's steady temperature [K]
     DistributedHeat* distributed;             ///< under MPI (several ranks), else null
+    HeatFrames& frames;                       ///< at t = 0, the profile times and the end
 };
 
 /// What march() steps the bed with: HeatSolver on the whole network (one rank), or the
@@ -146,6 +148,7 @@ HeatRecords march(const TransientInputs& in, const HeatStepper& solver, Progress
         bedBinTemperature(in.probe_weights, mine, solver.temperature())[0]);
     records.stored_start = bedStoredHeat(mine);
     records.books.addRow({0.0, records.stored_start, 0.0, 0.0, 0.0});
+    in.frames.write(mine, solver.temperature(), 0.0);
     double now = 0.0;
     double next_probe = heat.probe_interval;
     std::size_t next_profile = 0;
@@ -176,6 +179,7 @@ HeatRecords march(const TransientInputs& in, const HeatStepper& solver, Progress
             records.profile_times.push_back(now);
             records.profile_values.insert(records.profile_values.end(), t_bins.begin(),
                                           t_bins.end());
+            in.frames.write(mine, solver.temperature(), now);
         }
         records.steady_distance = steadyDistance(in, records.probe_values.back());
         records.steady_reached = records.steady_distance <= heat.steady_tolerance;
@@ -188,6 +192,7 @@ HeatRecords march(const TransientInputs& in, const HeatStepper& solver, Progress
         }
     }
     records.end_time = now;
+    in.frames.write(mine, solver.temperature(), now);
     progress.finish(fmt::format("{} heat steps", records.steps));
     return records;
 }
@@ -562,6 +567,7 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
                                                         : explicitStableTimeStep(graph, bed);
 
     const double estimated_tau = estimatedTau(mine, length, area, summary);
+    HeatFrames frames(config.output, dir, network.distributed.get());
     std::vector<double> final_temperature = std::move(steady_temperature);
     if (heat.solver != HeatSolverKind::Steady) {
         const std::vector<double> profile_times = heat.profile_times ? *heat.profile_times
@@ -580,11 +586,15 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
                                  bottom,
                                  top,
                                  probe_steady,
-                                 network.distributed.get()};
+                                 network.distributed.get(),
+                                 frames};
         runTransient(in, bed, dir, progress, summary);
         final_temperature.assign(mine.temperature.begin(),
                                  mine.temperature.begin() +
                                      static_cast<std::ptrdiff_t>(mine.localCount()));
+    }
+    if (heat.solver == HeatSolverKind::Steady) {
+        frames.write(mine, final_temperature, 0.0); // the one frame: the steady temperatures
     }
     summary["probe_steady_temperature"] = probe_steady;
     summary["wall_time_s"] = secondsSince(start);

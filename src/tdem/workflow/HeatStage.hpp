@@ -26,7 +26,8 @@ std::optional<RadiationExchange> caseRadiation(const CaseConfig& config);
 /// network first (kappa_eff, T_steady), then, unless the solver is "steady", integrates in time and
 /// records the binned profile at the profile times, the mid-height probe and the heat books. Fits
 /// gamma and tau. Writes into `dir`: state.csv (final temperatures), profile.csv, probe.csv,
-/// heat.csv, summary.json; returns the summary.
+/// heat.csv, summary.json, and with output.vtk its ParaView frames (frames.pvd: HeatFrames.hpp);
+/// returns the summary.
 Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
              const std::filesystem::path& dir, Progress& progress);
 

@@ -35,18 +35,40 @@ void StageOutput::frame(const Particles& particles, double time) {
     }
 }
 
-void StageOutput::framePieces(const BedView& view) {
+void StageOutput::framePieces(const Communicator& comm, const Particles& mine, double time) {
     VtkSeries& series = m_vtk.value();
-    const double time = view.time();
-    view.onWriter([&] { std::filesystem::create_directories(series.pieceFolder()); });
-    const Particles mine = view.ownParticles();
-    const Communicator& comm = view.communicator();
-    view.together([&] { series.writePiece(comm.rank(), mine, time); });
-    // together() is the barrier: it returns on rank 0 only after every rank has said whether its
-    // piece was written (whole, renamed into place), so the index never names a missing piece.
-    view.onWriter([&] { series.appendIndex(comm.size(), time); });
+    onFirstRank(comm, [&] { std::filesystem::create_directories(series.pieceFolder()); });
+    onEveryRank(comm, [&] { series.writePiece(comm.rank(), mine, time); });
+    // onEveryRank() is the barrier: it returns on rank 0 only after every rank has said whether
+    // its piece was written (whole, renamed into place), so the index never names a missing piece.
+    onFirstRank(comm, [&] { series.appendIndex(comm.size(), time); });
     if (!m_writes) {
         series.countIndex(time);
+    }
+}
+
+void StageOutput::resumeAt(const Communicator& comm, double time) {
+    if (m_frames == Frames::none) {
+        return;
+    }
+    std::string kept;
+    onFirstRank(comm, [&] {
+        m_vtk.value().resumeAt(time);
+        kept = pvdText(m_vtk->frames());
+    });
+    if (m_frames != Frames::pieces || comm.size() == 1) {
+        return; // one file per frame: rank 0 alone holds the series
+    }
+    // Every rank writes its piece into the next frame's folder, so every rank must number it as
+    // rank 0 does: the kept frames go to all, as .pvd text.
+    Bytes text(kept.size());
+    std::transform(kept.begin(), kept.end(), text.begin(), [](char c) { return std::byte(c); });
+    text = comm.broadcast(std::move(text));
+    if (!m_writes) {
+        std::string received(text.size(), '\0');
+        std::transform(text.begin(), text.end(), received.begin(),
+                       [](std::byte b) { return static_cast<char>(b); });
+        m_vtk.value().continueWith(pvdFrames(received, "rank 0's VTK series"));
     }
 }
 
@@ -69,11 +91,15 @@ void StageOutput::save(const DemSolver& solver, const Json& summary) const {
     writeJsonFile(m_dir / "summary.json", summary);
 }
 
-StageOutput openStageOutput(const BedView& view, std::filesystem::path dir, Frames frames) {
+StageOutput openStageOutput(const BedView& view, std::filesystem::path dir, Frames frames,
+                            const CheckpointHeader* resumed) {
     std::optional<StageOutput> output;
     view.onWriter([&] { output.emplace(dir, frames); });
     if (!output) {
         output.emplace(std::move(dir), frames, false);
+    }
+    if (resumed != nullptr) {
+        output->resumeAt(view.communicator(), view.time());
     }
     return std::move(*output);
 }
@@ -88,7 +114,7 @@ void writeFrame(BedView& view, StageOutput& output, const DemSolver* gathered) {
         return;
     }
     case Frames::pieces:
-        output.framePieces(view);
+        output.framePieces(view.communicator(), view.ownParticles(), view.time());
         return;
     }
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "tdem/config/CaseConfig.hpp"
+#include "tdem/io/Checkpoint.hpp"
 #include "tdem/io/Json.hpp"
 #include "tdem/io/Vtk.hpp"
 #include "tdem/solver/DemSolver.hpp"
@@ -33,9 +34,14 @@ public:
     const std::filesystem::path& dir() const noexcept { return m_dir; }
     /// A ParaView frame of the whole bed in one file (Frames::one_file), on the rank that writes.
     void frame(const Particles& particles, double time);
-    /// A ParaView frame in pieces (Frames::pieces): this rank's particles as its piece, then,
-    /// once every rank's piece is whole, the index on rank 0. Collective.
-    void framePieces(const BedView& view);
+    /// A ParaView frame in pieces (Frames::pieces) at simulated time `time`: `mine` (this rank's
+    /// own particles) as this rank's piece, then, once every rank's piece is whole, the index on
+    /// rank 0. Collective.
+    void framePieces(const Communicator& comm, const Particles& mine, double time);
+    /// For --resume at simulated time `time`: the series keeps its frames up to `time` and
+    /// numbers the next one after them, on every rank alike (rank 0 reads the .pvd and, for
+    /// frames in pieces, sends what it kept to the others). Nothing without frames. Collective.
+    void resumeAt(const Communicator& comm, double time);
     /// The frames the stage writes (on every rank alike, whether or not it writes).
     Frames frames() const noexcept { return m_frames; }
     /// state.csv, contacts.csv (contact-angle PDF, Fig. 5) and summary.json of a bed.
@@ -49,9 +55,11 @@ private:
 };
 
 /// The stage's output in `dir`: written by the rank that writes (a serial run's one; under MPI
-/// rank 0, whose failure to make the folder is every rank's error), not by the others.
-/// Collective.
-StageOutput openStageOutput(const BedView& view, std::filesystem::path dir, Frames frames);
+/// rank 0, whose failure to make the folder is every rank's error), not by the others. A stage
+/// `resumed` from a checkpoint continues its ParaView series from the run's time
+/// (StageOutput::resumeAt); otherwise the series starts again. Collective.
+StageOutput openStageOutput(const BedView& view, std::filesystem::path dir, Frames frames,
+                            const CheckpointHeader* resumed = nullptr);
 
 /// A frame of the bed as it is now, as the stage writes them: the whole bed in one file, from
 /// `gathered` (BedView::whole() of now, when the caller holds it) or else BedView::whole(),

@@ -1,10 +1,12 @@
 #include "tdem/io/Vtk.hpp"
 
 #include "TestFiles.hpp"
+#include "tdem/core/Error.hpp"
 
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <string>
+#include <vector>
 
 namespace tdem {
 namespace {
@@ -138,6 +140,85 @@ TEST(Vtk, FrameInPiecesIsAnIndexOfItsPiecesInTheSeries) {
     EXPECT_EQ(counting.pieceFolder(), dir / "other_000001");
     EXPECT_EQ(counting.frames().size(), 1U);
     EXPECT_FALSE(std::filesystem::exists(counting.pvdPath()));
+}
+
+/// The times (as std::to_string writes them) and files a series lists, as "time=file;...".
+std::string seriesListing(const std::vector<VtkFrame>& frames) {
+    std::string out;
+    for (const VtkFrame& frame : frames) {
+        out += std::to_string(frame.time) + "=" + frame.file + ";";
+    }
+    return out;
+}
+
+// A run killed after its checkpoint at t = 0.2 had written frames at 0.3 and 0.4: resumed there,
+// each form of the series keeps the frames up to 0.2 (the one at 0.2 too: it was written before
+// the checkpoint) and numbers its next frame after them, whatever the form of the frames before.
+TEST(Vtk, ResumeKeepsTheFramesUpToTheCheckpointInEitherForm) {
+    test::TempDir dir("pvd-resume");
+    const Particles p = threeSpheres();
+    {
+        VtkSeries one_file(dir.path(), "one");
+        VtkSeries pieces(dir.path(), "pieces");
+        for (const double time : {0.0, 0.1, 0.2, 0.3, 0.4}) {
+            one_file.append(p, time);
+            std::filesystem::create_directories(pieces.pieceFolder());
+            pieces.writePiece(0, p, time);
+            pieces.appendIndex(1, time);
+        }
+    }
+    VtkSeries one_file(dir.path(), "one");
+    EXPECT_EQ(one_file.resumeAt(0.2), 3U);
+    EXPECT_EQ(seriesListing(one_file.frames()),
+              "0.000000=one_000000.vtp;0.100000=one_000001.vtp;0.200000=one_000002.vtp;");
+    EXPECT_EQ(one_file.append(p, 0.25), dir / "one_000003.vtp");
+    EXPECT_EQ(seriesListing(pvdFrames(test::readText(one_file.pvdPath()), "one.pvd")),
+              "0.000000=one_000000.vtp;0.100000=one_000001.vtp;0.200000=one_000002.vtp;"
+              "0.250000=one_000003.vtp;");
+
+    VtkSeries pieces(dir.path(), "pieces");
+    EXPECT_EQ(pieces.resumeAt(0.2), 3U);
+    EXPECT_EQ(pieces.pieceFolder(), dir / "pieces_000003");
+    std::filesystem::create_directories(pieces.pieceFolder());
+    pieces.writePiece(0, p, 0.25);
+    EXPECT_EQ(pieces.appendIndex(1, 0.25), dir / "pieces_000003.pvtp");
+    EXPECT_EQ(seriesListing(pvdFrames(test::readText(pieces.pvdPath()), "pieces.pvd")),
+              "0.000000=pieces_000000.pvtp;0.100000=pieces_000001.pvtp;"
+              "0.200000=pieces_000002.pvtp;0.250000=pieces_000003.pvtp;");
+
+    // Resumed before the first frame: none kept, the series starts again at 0.
+    VtkSeries early(dir.path(), "one");
+    EXPECT_EQ(early.resumeAt(-1.0), 0U);
+    EXPECT_EQ(early.pieceFolder(), dir / "one_000000");
+}
+
+// The frames another rank kept: the next is numbered after the highest listed, even where the
+// list skips a number, so no frame file is written twice.
+TEST(Vtk, ContinuingAListNumbersAfterItsHighestFrame) {
+    test::TempDir dir("pvd-continue");
+    VtkSeries series(dir.path(), "frames");
+    series.continueWith({{0.0, "frames_000000.pvtp"}, {0.5, "frames_000004.pvtp"}});
+    EXPECT_EQ(series.pieceFolder(), dir / "frames_000005");
+    EXPECT_EQ(series.frames().size(), 2U);
+}
+
+TEST(Vtk, AnUnreadablePvdIsRefusedNamingIt) {
+    const std::string text = "<Collection>\n<DataSet timestep=\"0.1\" file=\"a.vtp\"/>\n"
+                             "<DataSet timestep=\"soon\" file=\"b.vtp\"/>\n</Collection>\n";
+    try {
+        pvdFrames(text, "out/settle/frames.pvd");
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("out/settle/frames.pvd"), std::string::npos)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find("DataSet 2"), std::string::npos) << e.what();
+    }
+    // Entities in a file name come back as the characters they stand for.
+    const std::vector<VtkFrame> frames =
+        pvdFrames("<DataSet timestep=\"1e-3\" group=\"\" file=\"a&amp;b.vtp\"/>", "x.pvd");
+    ASSERT_EQ(frames.size(), 1U);
+    EXPECT_EQ(frames[0].time, 1e-3);
+    EXPECT_EQ(frames[0].file, "a&b.vtp");
 }
 
 TEST(Vtk, ResumeWithoutAPvdStartsAfresh) {

@@ -146,8 +146,8 @@ Json CompressStage::run(RunContext& context, const CheckpointHeader* resumed) {
     const std::vector<double>& radius = context.bed.particles.radius;
     m_settings.approach_margin =
         radius.empty() ? 0.0 : kApproachMargin * *std::max_element(radius.begin(), radius.end());
-    StageOutput output =
-        openStageOutput(context.view, context.out / name(), framesOf(context.config.output));
+    StageOutput output = openStageOutput(context.view, context.out / name(),
+                                         framesOf(context.config.output), resumed);
     std::optional<CompressResult> so_far;
     if (resumed) {
         so_far = restore(context, *resumed);

@@ -7,12 +7,15 @@
 namespace tdem {
 
 CheckpointValues SettleProgress::toCheckpoint() const {
-    return {{"start_time", start.time}, {"start_step", static_cast<double>(start.step)}};
+    return {{"start_time", start.time},
+            {"start_step", static_cast<double>(start.step)},
+            {"last_frame_step", static_cast<double>(last_frame)}};
 }
 
 SettleProgress SettleProgress::fromCheckpoint(const CheckpointHeader& header) {
     return {{header.progressValue("start_time").value_or(0.0),
-             static_cast<std::uint64_t>(header.progressValue("start_step").value_or(0.0))}};
+             static_cast<std::uint64_t>(header.progressValue("start_step").value_or(0.0))},
+            static_cast<std::uint64_t>(header.progressValue("last_frame_step").value_or(0.0))};
 }
 
 SettleStage::SettleStage(const CaseConfig& config, double dt)
@@ -26,13 +29,15 @@ SettleStage::SettleStage(const CaseConfig& config, double dt)
 Json SettleStage::run(RunContext& context, const CheckpointHeader* resumed) {
     const auto start = std::chrono::steady_clock::now();
     DemSolver& solver = context.solver;
-    StageOutput output =
-        openStageOutput(context.view, context.out / name(), framesOf(context.config.output));
+    StageOutput output = openStageOutput(context.view, context.out / name(),
+                                         framesOf(context.config.output), resumed);
     std::optional<SettleStart> from;
-    if (resumed) {
-        from = SettleProgress::fromCheckpoint(*resumed).start;
-    }
     std::uint64_t last_frame = 0;
+    if (resumed) {
+        const SettleProgress saved = SettleProgress::fromCheckpoint(*resumed);
+        from = saved.start;
+        last_frame = saved.last_frame;
+    }
     const SettleResult result = settle(
         solver, m_settings, context.progress,
         [&](const SettleStart& began) {
@@ -40,8 +45,9 @@ Json SettleStage::run(RunContext& context, const CheckpointHeader* resumed) {
                 writeFrame(context.view, output);
                 last_frame = solver.stepCount();
             }
-            context.checkpointer.safePoint(name(),
-                                           [&] { return SettleProgress{began}.toCheckpoint(); });
+            context.checkpointer.safePoint(name(), [&] {
+                return SettleProgress{began, last_frame}.toCheckpoint();
+            });
         },
         from,
         context.view.distributed()

@@ -6,9 +6,11 @@
 namespace tdem {
 
 /// How far a settle stage had come when a checkpoint was written: where it began, so that a
-/// resumed stage keeps its clock and check cadence.
+/// resumed stage keeps its clock and check cadence, and the step of its last ParaView frame, so
+/// that it keeps its frame cadence.
 struct SettleProgress {
     SettleStart start;
+    std::uint64_t last_frame = 0;
 
     CheckpointValues toCheckpoint() const;
     static SettleProgress fromCheckpoint(const CheckpointHeader& header);

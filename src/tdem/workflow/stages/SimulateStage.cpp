@@ -22,8 +22,8 @@ SimulateStage::SimulateStage(const CaseConfig& config, double dt)
 Json SimulateStage::run(RunContext& context, const CheckpointHeader* resumed) {
     const auto start = std::chrono::steady_clock::now();
     DemSolver& solver = context.solver;
-    StageOutput output =
-        openStageOutput(context.view, context.out / name(), framesOf(context.config.output));
+    StageOutput output = openStageOutput(context.view, context.out / name(),
+                                         framesOf(context.config.output), resumed);
     const std::uint64_t chunk = std::max<std::uint64_t>(1, m_steps / 100);
     const SimulateProgress began =
         resumed ? SimulateProgress::fromCheckpoint(*resumed) : SimulateProgress{solver.stepCount()};
