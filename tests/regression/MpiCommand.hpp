@@ -33,4 +33,17 @@ plate_z = 0.070408339326219482
 file = "bed.csv"
 )";
 
+/// kPressedBedCase heated 20 s in implicit steps of 0.5 s, profiles at 5 s and 20 s, into out/;
+/// the [output] section last, for a test to add keys to.
+inline std::string pressedBedHeatCase() {
+    return std::string(kPressedBedCase) + R"([heat]
+solver = "implicit"
+duration = 20.0
+dt = 0.5
+profile_times = [5.0, 20.0]
+[output]
+dir = "out"
+)";
+}
+
 } // namespace tdem::test

@@ -2,9 +2,9 @@
 // of the same case (a settled 800-sphere bed from tests/data, settled again for 836 steps, then
 // compressed to two target pressures, ~2300 steps in all); kill -9 of an mpirun mid-compression
 // and --resume on another rank count, MPI -> serial included; the same case with coupled heat
-// (temperatures and heat books, a kill and resume too); the heat stage alone; ParaView frames in
-// pieces read back with VTK; bad input and a blow-up on one rank under MPI end every rank with
-// one message.
+// (temperatures and heat books, a kill and resume too); the heat stage alone, its ParaView frames
+// too; ParaView frames in pieces read back with VTK; bad input and a blow-up on one rank under MPI
+// end every rank with one message.
 //
 // The bounds (docs/reliability.md, "Determinism under MPI"): one rank is the serial run bit for
 // bit. On more ranks a particle near a cut plane adds its pair forces in another order (local
@@ -22,6 +22,7 @@
 // byte, and a run killed on 2 ranks and resumed on 2 or 3 writes the uninterrupted run's.
 
 #include "../unit/io/TestFiles.hpp"
+#include "HeatFrameCheck.hpp"
 #include "MpiCommand.hpp"
 #include "tdem/core/Error.hpp"
 #include "tdem/io/Checkpoint.hpp"
@@ -218,14 +219,7 @@ INSTANTIATE_TEST_SUITE_P(Ranks, MpiRun, ::testing::Values(1, 2, 3, 4));
 // (hypre's BoomerAMG-PCG to a relative residual of 1e-14 against Eigen's LDLT) gives the serial
 // kappa_eff to 1e-10; backward-Euler steps give the serial profiles to 1e-10 of the wall
 // difference (docs/reliability.md, "Heat under MPI").
-const std::string kMpiHeatCase = std::string(tdem::test::kPressedBedCase) + R"([heat]
-solver = "implicit"
-duration = 20.0
-dt = 0.5
-profile_times = [5.0, 20.0]
-[output]
-dir = "out"
-)";
+const std::string kMpiHeatCase = tdem::test::pressedBedHeatCase();
 
 class MpiHeatRun : public ::testing::TestWithParam<int> {};
 
@@ -234,7 +228,10 @@ TEST_P(MpiHeatRun, HeatStageGivesTheSerialKappaAndProfiles) {
         GTEST_SKIP() << "a build without MPI";
     }
     const int ranks = GetParam();
-    const MpiRunFolder folder("heat" + std::to_string(ranks), kMpiHeatCase);
+    // ParaView frames too: gathered on rank 0 on 2 ranks, in pieces on 3.
+    const MpiRunFolder folder("heat" + std::to_string(ranks),
+                              kMpiHeatCase + "vtk = true\n" +
+                                  (ranks == 3 ? "vtk_pieces = true\n" : ""));
     fs::copy_file(fs::path(TDEM_TEST_DATA_DIR) / "pressed-bed-800.csv", folder.path() / "bed.csv",
                   fs::copy_options::overwrite_existing);
     ASSERT_EQ(runIn(folder.path(), 0, "serial"), 0) << readText(folder.path() / "log-serial.txt");
@@ -256,6 +253,10 @@ TEST_P(MpiHeatRun, HeatStageGivesTheSerialKappaAndProfiles) {
     for (std::size_t r = 0; r < serial.rows(); ++r) {
         EXPECT_EQ(serial.at(r, 1), mpi.at(r, 1)) << "bin height, row " << r;
         EXPECT_NEAR(serial.at(r, 2), mpi.at(r, 2), 1e-10 * wall_difference) << "row " << r;
+    }
+    // Frames at t = 0, the profile times and the end; 300 K, the default initial temperature.
+    for (const char* out : {"serial", "mpi"}) {
+        tdem::test::expectHeatFrames(folder.path() / out / "heat", {0.0, 5.0, 20.0}, 300.0);
     }
 }
 

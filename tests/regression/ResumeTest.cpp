@@ -65,17 +65,17 @@ int runTdem(const fs::path& dir, bool resume) {
     return std::system(command.c_str());
 }
 
-/// Whether the run in `dir` has written a checkpoint of `stage`, in its middle or at its end (a
-/// file with the final name, so complete: the names are given by an atomic rename).
-bool stageCheckpoint(const fs::path& dir, const std::string& stage, bool finished) {
+/// Whether the run in `dir` has written a checkpoint whose header is `wanted` (a file with the
+/// final name, so complete: the names are given by an atomic rename).
+bool anyCheckpoint(const fs::path& dir,
+                   const std::function<bool(const tdem::CheckpointHeader&)>& wanted) {
     std::error_code error;
     for (const auto& entry : fs::directory_iterator(dir / "out" / "checkpoints", error)) {
         if (entry.path().extension() != ".tdemckpt") {
             continue;
         }
         try {
-            const tdem::CheckpointHeader header = tdem::readCheckpointHeader(entry.path());
-            if (header.stage == stage && header.progressValue("done").has_value() == finished) {
+            if (wanted(tdem::readCheckpointHeader(entry.path()))) {
                 return true;
             }
         } catch (const tdem::Error&) {
@@ -83,6 +83,13 @@ bool stageCheckpoint(const fs::path& dir, const std::string& stage, bool finishe
         }
     }
     return false;
+}
+
+/// Whether the run in `dir` has written a checkpoint of `stage`, in its middle or at its end.
+bool stageCheckpoint(const fs::path& dir, const std::string& stage, bool finished) {
+    return anyCheckpoint(dir, [&](const tdem::CheckpointHeader& header) {
+        return header.stage == stage && header.progressValue("done").has_value() == finished;
+    });
 }
 
 bool midStageCheckpoint(const fs::path& dir, const std::string& stage) {
@@ -227,6 +234,33 @@ TEST(KillAndResume, SigtermMidCompressionCheckpointsThenResumesBitForBit) {
     expectResumedRunsMatch(sigterm_case, {{"compress", sigterm}},
                            {"compress/plate.csv", "compress/p0.03/state.csv",
                             "compress/p0.1/state.csv", "heat/p0.1/profile.csv"});
+}
+
+// ParaView frames (output.vtk): the settle stage's series, a frame every 0.02 s, and the compress
+// stage's, a frame per saved bed, end with the uninterrupted run's frames (the .pvd's times and
+// files, and the files themselves): a resumed stage keeps the frames up to its checkpoint and
+// numbers the next after them. Compression is killed after the checkpoint of its first saved bed,
+// so that a frame is kept. The heat stage is left out (its frames start again with each bed,
+// which a resume heats again from the start).
+TEST(KillAndResume, ParaViewSeriesGoOnFromTheCheckpoint) {
+    std::string frames_case = kCase;
+    const std::size_t heat = frames_case.find("[heat]");
+    frames_case.erase(heat, frames_case.find("[output]") - heat);
+    frames_case += "vtk = true\nvtk_interval = 0.02\n";
+    const auto after_first_bed = [](const fs::path& dir) {
+        return runAndSignalWhen(
+                   dir, SIGKILL,
+                   [](const fs::path& d) {
+                       return anyCheckpoint(d, [](const tdem::CheckpointHeader& header) {
+                           return header.stage == "compress" && !header.progressValue("done") &&
+                                  header.progressValue("targets_reached").value_or(0.0) >= 1.0;
+                       });
+                   })
+            .has_value();
+    };
+    expectResumedRunsMatch(frames_case, {{"settle", {}}, {"compress", after_first_bed}},
+                           {"settle/frames.pvd", "settle/frames_000005.vtp", "compress/frames.pvd",
+                            "compress/frames_000001.vtp"});
 }
 
 // A requeued batch job killed before its first checkpoint (the default interval is 600 s) runs
