@@ -33,6 +33,17 @@ inline Particles everyParticle(const Particles& local, const Communicator& comm)
     return whole;
 }
 
+/// The particles k of `whole` with k % size == rank, every field kept: this rank's share of a
+/// bed split with no regard to where its particles lie, as a file's rows are (readBedShare).
+inline Particles roundRobinShare(const Particles& whole, const Communicator& comm) {
+    std::vector<std::uint32_t> mine;
+    for (auto k = static_cast<std::uint32_t>(comm.rank()); k < whole.localCount();
+         k += static_cast<std::uint32_t>(comm.size())) {
+        mine.push_back(k);
+    }
+    return selectedParticles(whole, mine);
+}
+
 /// Gravity, dt = 0.2 t_R of spheres of `radius` (Material{}), a skin of 20 um growing to 100 um
 /// while spheres move fast: the settings of the suite's sub-millimetre beds.
 inline DemSettings smallBedSettings(double radius) {

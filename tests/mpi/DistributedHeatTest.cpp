@@ -106,9 +106,17 @@ ConductanceGraph wholeGraph(const HeatLattice& bed, const HeatSettings& settings
     return graph;
 }
 
+/// The network from each rank's share of the bed, split with no regard to position (the heat
+/// stage's shares: a DEM run's own particles, a file's rows).
 DistributedHeat distributedOver(const HeatLattice& bed, const HeatSettings& settings,
                                 double reach = 0.0, std::optional<DomainGrid> grid = std::nullopt) {
-    return {bed.particles, bed.materials, bed.walls, bed.conditions, settings, reach, grid};
+    return {roundRobinShare(bed.particles, Communicator()),
+            bed.materials,
+            bed.walls,
+            bed.conditions,
+            settings,
+            reach,
+            grid};
 }
 
 /// N x 1 x 1 slabs along x whose first plane lies left of the bed: rank 0 owns nothing.
@@ -366,7 +374,7 @@ TEST(DistributedHeat, HeatBedGivesTheLatticeKappaAndItsBooksClose) {
     comm.maxOf(0.0); // every rank past the removal
     const double plate_z = plateHeight(bed.walls);
     Progress quiet(true);
-    Json summary = heatBed(config, bed.particles, plate_z, dir, quiet);
+    Json summary = heatBed(config, roundRobinShare(bed.particles, comm), plate_z, dir, quiet);
 
     const double area = std::numbers::pi * config.container.radius * config.container.radius;
     const double kappa = effectiveConductivity(latticeHeatFlow(bed, side, layers), plate_z, area,

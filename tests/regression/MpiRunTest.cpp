@@ -521,8 +521,9 @@ TEST(MpiReproduce, TheStudyOnTwoRanksGivesTheSerialStudyTable) {
 }
 
 /// Whether `dir`/`out`/checkpoints holds a whole checkpoint written inside the compress stage
-/// (the names are given by an atomic rename; one pruned while read is skipped).
-bool midCompressCheckpoint(const fs::path& dir, const std::string& out) {
+/// after `saved_beds` beds were saved (the names are given by an atomic rename; one pruned while
+/// read is skipped).
+bool midCompressCheckpoint(const fs::path& dir, const std::string& out, double saved_beds) {
     std::error_code error;
     for (const auto& entry : fs::directory_iterator(dir / out / "checkpoints", error)) {
         if (entry.path().extension() != ".tdemckpt") {
@@ -530,7 +531,8 @@ bool midCompressCheckpoint(const fs::path& dir, const std::string& out) {
         }
         try {
             const tdem::CheckpointHeader header = tdem::readCheckpointHeader(entry.path());
-            if (header.stage == "compress" && !header.progressValue("done")) {
+            if (header.stage == "compress" && !header.progressValue("done") &&
+                header.progressValue("targets_reached").value_or(0.0) >= saved_beds) {
                 return true;
             }
         } catch (const tdem::Error&) {
@@ -561,8 +563,10 @@ void killTree(pid_t pid) {
 }
 
 /// Starts the case on `ranks` ranks (0: no mpirun) into `out` and kill -9s it, mpirun and ranks,
-/// once a checkpoint inside the compress stage exists. False if the run ended first.
-bool runAndKillMidCompression(const fs::path& dir, int ranks, const std::string& out) {
+/// once a checkpoint inside the compress stage after `saved_beds` saved beds exists. False if the
+/// run ended first.
+bool runAndKillMidCompression(const fs::path& dir, int ranks, const std::string& out,
+                              double saved_beds) {
     const pid_t child = fork();
     if (child == 0) {
         if (chdir(dir.c_str()) != 0) {
@@ -577,7 +581,7 @@ bool runAndKillMidCompression(const fs::path& dir, int ranks, const std::string&
         if (waitpid(child, &status, WNOHANG) == child) {
             return false;
         }
-        if (midCompressCheckpoint(dir, out)) {
+        if (midCompressCheckpoint(dir, out, saved_beds)) {
             killTree(child);
             waitpid(child, &status, 0);
             return true;
@@ -586,20 +590,51 @@ bool runAndKillMidCompression(const fs::path& dir, int ranks, const std::string&
     }
 }
 
+/// The heat a resume test's case has: none, coupled (coupledHeatCase), or a static heat stage
+/// after the compression (staticHeatCase).
+enum class ResumedHeat { none, coupled, static_stage };
+
+/// kMpiCase in air with a short explicit static heat stage: each saved bed is heated.
+std::string staticHeatCase() {
+    return std::string("gas = \"air\"\n") + kMpiCase + R"([heat]
+solver = "explicit"
+duration = 10.0
+dt = 0.2
+bins = 6
+probe_interval = 2.0
+profile_times = [5.0, 10.0]
+)";
+}
+
+/// The static heat stage's files of both saved beds, all but the summaries (their wall times).
+const char* const kStaticHeatFiles[] = {"heat/p0.03/state.csv",  "heat/p0.03/profile.csv",
+                                        "heat/p0.03/heat.csv",   "heat/p0.1/state.csv",
+                                        "heat/p0.1/profile.csv", "heat/p0.1/heat.csv"};
+
 /// Kill -9 on `killed_ranks` mid-compression, --resume on `resumed_ranks` (0: serial): the run
 /// continues inside the stage and ends as the serial run does, within the bounds; between
 /// distributed runs (identity-ordered sums) it ends as the uninterrupted run does, bit for bit.
-/// `coupled`: the coupled heat case (coupledHeatCase), its heat books compared too.
-void expectResumeOnAnotherRankCount(int killed_ranks, int resumed_ranks, bool coupled = false) {
-    const std::string name = std::string(coupled ? "coupled" : "") + "resume" +
-                             std::to_string(killed_ranks) + "to" + std::to_string(resumed_ranks);
-    const MpiRunFolder folder(name, coupled ? coupledHeatCase() : std::string(kMpiCase));
+/// `heat`: coupled, its heat books compared too; static, the kill after the first saved bed, so
+/// that the resumed run reads that bed back from its file (under MPI each rank its share) and
+/// heats it with the one it saves next, the heat stage's files compared too.
+void expectResumeOnAnotherRankCount(int killed_ranks, int resumed_ranks,
+                                    ResumedHeat heat = ResumedHeat::none) {
+    const bool coupled = heat == ResumedHeat::coupled;
+    const bool static_heat = heat == ResumedHeat::static_stage;
+    const std::string name = std::string(coupled       ? "coupled"
+                                         : static_heat ? "heated"
+                                                       : "") +
+                             "resume" + std::to_string(killed_ranks) + "to" +
+                             std::to_string(resumed_ranks);
+    const MpiRunFolder folder(name, coupled       ? coupledHeatCase()
+                                    : static_heat ? staticHeatCase()
+                                                  : std::string(kMpiCase));
     if (coupled) {
         startBedAt300Kelvin(folder);
     }
     const fs::path& dir = folder.path();
     ASSERT_EQ(runIn(dir, 0, "serial"), 0) << readText(dir / "log-serial.txt");
-    ASSERT_TRUE(runAndKillMidCompression(dir, killed_ranks, "run"))
+    ASSERT_TRUE(runAndKillMidCompression(dir, killed_ranks, "run", static_heat ? 1.0 : 0.0))
         << "the run ended before a checkpoint in the compress stage";
     ASSERT_EQ(runIn(dir, resumed_ranks, "run", " --resume"), 0) << readText(dir / "log-run.txt");
     EXPECT_NE(readText(dir / "log-run.txt").find("(stage compress unfinished"), std::string::npos)
@@ -611,14 +646,23 @@ void expectResumeOnAnotherRankCount(int killed_ranks, int resumed_ranks, bool co
     if (killed_ranks > 1 && resumed_ranks > 1) {
         ASSERT_EQ(runIn(dir, killed_ranks, "whole"), 0) << readText(dir / "log-whole.txt");
         expectSameBytes(dir, "whole", "run");
+        for (const char* file : kStaticHeatFiles) {
+            if (static_heat) {
+                const std::string whole = readText(dir / "whole" / file);
+                EXPECT_FALSE(whole.empty()) << file;
+                EXPECT_EQ(readText(dir / "run" / file), whole) << file;
+            }
+        }
     }
 }
 
+// With a static heat stage after the compression, killed after the first saved bed: the
+// compression and the heat stage's files are the uninterrupted run's, bit for bit.
 TEST(MpiResume, KilledOnTwoRanksResumesOnTwoBitForBit) {
     if (!mpiAvailable()) {
         GTEST_SKIP() << "a build without MPI";
     }
-    expectResumeOnAnotherRankCount(2, 2);
+    expectResumeOnAnotherRankCount(2, 2, ResumedHeat::static_stage);
 }
 
 TEST(MpiResume, KilledOnTwoRanksResumesOnThree) {
@@ -640,7 +684,7 @@ TEST(MpiResume, CoupledHeatKilledOnTwoRanksResumesOnThree) {
     if (!mpiAvailable()) {
         GTEST_SKIP() << "a build without MPI";
     }
-    expectResumeOnAnotherRankCount(2, 3, true);
+    expectResumeOnAnotherRankCount(2, 3, ResumedHeat::coupled);
 }
 
 TEST(MpiResume, KilledWithoutMpiResumesOnTwoRanks) {

@@ -276,7 +276,7 @@ public:
                                     fmt::join(m_layout.names, " "), fields.size()));
         }
         double values[static_cast<int>(Field::Ignored)] = {};
-        std::uint32_t id = static_cast<std::uint32_t>(m_out.particles.size());
+        std::uint32_t id = static_cast<std::uint32_t>(m_rows++); // by row, unless given
         std::uint16_t material = 0;
         for (std::size_t c = 0; c < fields.size(); ++c) {
             const Field f = m_layout.fields[c];
@@ -343,6 +343,9 @@ public:
         m_lines.push_back(line.number);
     }
 
+    /// Passes over a row another reader keeps (its id by row still counts it).
+    void skip() { ++m_rows; }
+
     /// Checks the bed as a whole, once every row is in (checkParticleBed).
     void finish() const { checkParticleBed(m_out.particles, m_lines, m_source); }
 
@@ -378,6 +381,7 @@ private:
     std::span<const std::uint16_t> m_type_materials;
     std::unordered_map<std::uint32_t, int> m_id_lines;
     std::vector<int> m_lines; ///< the line of each particle
+    std::size_t m_rows = 0;   ///< the rows added or skipped
 };
 
 [[noreturn]] void noParticles(const std::string& source, int line) {
@@ -669,6 +673,45 @@ ParticleFileContents readParticleFile(const std::filesystem::path& file,
         throw Error(ErrorContext{file.string(), 0, ""}, "cannot read the particle file");
     }
     return parseParticleText(text.view(), file.string(), material_names, type_materials);
+}
+
+ParticleFileContents readParticleCsvRows(const std::filesystem::path& file, std::size_t part,
+                                         std::size_t parts) {
+    const std::string source = file.string();
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+        throw Error(ErrorContext{source, 0, ""}, "cannot open the particle file");
+    }
+    ParticleFileContents out;
+    std::optional<Layout> layout;
+    std::optional<RowReader> reader;
+    std::size_t rows = 0;
+    int number = 0;
+    // One line at a time: the file is never held whole.
+    for (std::string line; std::getline(in, line);) {
+        const std::string_view text = ++number == 1 ? withoutByteOrderMark(line) : line;
+        const std::string_view trimmed = trimBlanks(text);
+        if (trimmed.empty() || trimmed.front() == '#') {
+            continue;
+        }
+        if (!layout) {
+            layout =
+                makeLayout(splitFields(text, true), ParticleFileFormat::Csv, source, number, out);
+            reader.emplace(*layout, source, out, std::span<const std::string>{});
+        } else if (rows++ % parts == part) {
+            reader->add(Line{text, number}, splitFields(text, true));
+        } else {
+            reader->skip();
+        }
+    }
+    if (in.bad()) {
+        throw Error(ErrorContext{source, 0, ""}, "cannot read the particle file");
+    }
+    if (rows == 0) {
+        noParticles(source, number);
+    }
+    reader->finish();
+    return out;
 }
 
 std::string particlesToCsv(const Particles& p) {

@@ -88,6 +88,15 @@ ParticleFileContents parseParticleText(std::string_view text, const std::string&
                                        std::span<const std::string> material_names = {},
                                        std::span<const std::uint16_t> type_materials = {});
 
+/// Part `part` of `parts` of a CSV particle file (particlesToCsv's form: a run's state.csv): its
+/// particle rows k with k % parts == part, the file read one line at a time, so that a bed split
+/// over the ranks is read without one rank holding the whole file or bed. The rows kept get
+/// readParticleFile's checks, and the checks among rows (duplicate ids, overlaps) are made among
+/// them; a row not kept is not parsed. Materials are indices. Throws as readParticleFile, and
+/// for a file with no particle rows; an empty part is none.
+ParticleFileContents readParticleCsvRows(const std::filesystem::path& file, std::size_t part,
+                                         std::size_t parts);
+
 /// The material of LAMMPS atom type `type` under `type_materials` (readParticleFile); sets `why`
 /// (and returns 0) for a type that has none.
 std::uint16_t materialOfType(long long type, std::span<const std::uint16_t> type_materials,

@@ -7,6 +7,32 @@
 
 namespace tdem {
 
+namespace {
+
+/// The particles packed in `parts`, all local, in id order.
+Particles joinedById(const std::vector<Bytes>& parts) {
+    Particles joined;
+    for (const Bytes& part : parts) {
+        std::size_t at = 0;
+        unpackParticles(joined, part, at);
+    }
+    joined.setLocalCount(joined.size());
+    sortById(joined);
+    return joined;
+}
+
+} // namespace
+
+Particles selectedParticles(const Particles& from, std::span<const std::uint32_t> indices) {
+    Bytes bytes;
+    packParticles(from, indices, bytes);
+    Particles selected;
+    std::size_t at = 0;
+    unpackParticles(selected, bytes, at);
+    selected.setLocalCount(selected.size());
+    return selected;
+}
+
 Particles ownedParticles(const Particles& whole, const DomainGrid& grid, int rank) {
     std::vector<std::uint32_t> mine;
     for (std::uint32_t k = 0; k < whole.localCount(); ++k) {
@@ -16,13 +42,19 @@ Particles ownedParticles(const Particles& whole, const DomainGrid& grid, int ran
     }
     std::sort(mine.begin(), mine.end(),
               [&](std::uint32_t a, std::uint32_t b) { return whole.id[a] < whole.id[b]; });
-    Bytes bytes;
-    packParticles(whole, mine, bytes);
-    Particles owned;
-    std::size_t at = 0;
-    unpackParticles(owned, bytes, at);
-    owned.setLocalCount(owned.size());
-    return owned;
+    return selectedParticles(whole, mine);
+}
+
+Particles sendToOwners(const Particles& share, const DomainGrid& grid, const Communicator& comm) {
+    std::vector<std::vector<std::uint32_t>> to(static_cast<std::size_t>(comm.size()));
+    for (std::uint32_t k = 0; k < share.localCount(); ++k) {
+        to[static_cast<std::size_t>(grid.ownerOf(share.position[k]))].push_back(k);
+    }
+    std::vector<Bytes> out(to.size());
+    for (std::size_t r = 0; r < to.size(); ++r) {
+        packParticles(share, to[r], out[r]);
+    }
+    return joinedById(comm.allToAll(out));
 }
 
 Particles gatherById(const Particles& local, const Communicator& comm) {
@@ -30,15 +62,7 @@ Particles gatherById(const Particles& local, const Communicator& comm) {
     std::iota(all.begin(), all.end(), 0u);
     Bytes bytes;
     packParticles(local, all, bytes);
-    const std::vector<Bytes> parts = comm.gatherToRoot(bytes);
-    Particles gathered;
-    for (const Bytes& part : parts) {
-        std::size_t at = 0;
-        unpackParticles(gathered, part, at);
-    }
-    gathered.setLocalCount(gathered.size());
-    sortById(gathered);
-    return gathered;
+    return joinedById(comm.gatherToRoot(bytes));
 }
 
 Particles allParticlesById(const Particles& local, const Communicator& comm) {
@@ -46,14 +70,7 @@ Particles allParticlesById(const Particles& local, const Communicator& comm) {
     std::iota(all.begin(), all.end(), 0u);
     Bytes bytes;
     packParticles(local, all, bytes);
-    Particles gathered;
-    for (const Bytes& part : comm.allGatherBytes(bytes)) {
-        std::size_t at = 0;
-        unpackParticles(gathered, part, at);
-    }
-    gathered.setLocalCount(gathered.size());
-    sortById(gathered);
-    return gathered;
+    return joinedById(comm.allGatherBytes(bytes));
 }
 
 void sortById(Particles& particles) {

@@ -15,6 +15,11 @@ DomainGrid decompositionFor(const Particles& whole, int ranks, std::optional<Gri
     Vec3 low;
     Vec3 high;
     boundingBox(whole, low, high);
+    return decompositionFor(low, high, ranks, forced, min_width);
+}
+
+DomainGrid decompositionFor(const Vec3& low, const Vec3& high, int ranks,
+                            std::optional<GridShape> forced, double min_width) {
     if (forced && forced->count() != ranks) {
         throw Error(fmt::format("--grid {}: {} sub-domains for {} ranks; give a grid whose "
                                 "product is the rank count",

@@ -17,6 +17,10 @@ namespace tdem {
 /// (the first redistribution balances them). Every rank computes the same.
 DomainGrid decompositionFor(const Particles& whole, int ranks, std::optional<GridShape> forced,
                             double min_width);
+/// The same over the box [low, high] of a bed's centres (one spread over the ranks: the box of
+/// the shares' boxes).
+DomainGrid decompositionFor(const Vec3& low, const Vec3& high, int ranks,
+                            std::optional<GridShape> forced, double min_width);
 
 /// One rank's share of a distributed DEM run: its particles (those of `whole` it owns, then
 /// ghosts), its copy of the walls, the DomainExchange and the DemSolver stepping them. Every rank

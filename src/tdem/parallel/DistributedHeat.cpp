@@ -4,10 +4,12 @@
 #include "tdem/neighbor/ContactSearch.hpp"
 #include "tdem/parallel/Distribute.hpp"
 #include "tdem/parallel/DistributedDem.hpp"
+#include "tdem/parallel/IdOrderSum.hpp"
 #include "tdem/parallel/ParticlePacking.hpp"
 #include "tdem/solver/HeatStability.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <fmt/format.h>
@@ -100,24 +102,72 @@ void requireWideSlabs(const DomainGrid& grid, double reach) {
     }
 }
 
+/// What the ranks' shares say of the whole bed: the box of its centres (boundingBox() of the
+/// whole bed, zero for none) and its largest radius (0 for none), the same on every rank.
+struct BedExtent {
+    Vec3 low;
+    Vec3 high;
+    double largest_radius = 0.0;
+};
+
+BedExtent extentOfShares(const Communicator& comm, const Particles& share) {
+    BedExtent mine;
+    const std::size_t count = share.localCount();
+    for (std::size_t k = 0; k < count; ++k) {
+        const Vec3& x = share.position[k];
+        mine.low = k == 0 ? x
+                          : Vec3{std::min(mine.low.x, x.x), std::min(mine.low.y, x.y),
+                                 std::min(mine.low.z, x.z)};
+        mine.high = k == 0 ? x
+                           : Vec3{std::max(mine.high.x, x.x), std::max(mine.high.y, x.y),
+                                  std::max(mine.high.z, x.z)};
+        mine.largest_radius = std::max(mine.largest_radius, share.radius[k]);
+    }
+    const std::array<double, 8> numbers{static_cast<double>(count),
+                                        mine.low.x,
+                                        mine.low.y,
+                                        mine.low.z,
+                                        mine.high.x,
+                                        mine.high.y,
+                                        mine.high.z,
+                                        mine.largest_radius};
+    const std::vector<double> all = comm.allGather(numbers);
+    // Minima and maxima are exact: folding the ranks' boxes gives the whole bed's.
+    BedExtent whole;
+    bool first = true;
+    for (std::size_t at = 0; at < all.size(); at += numbers.size()) {
+        whole.largest_radius = std::max(whole.largest_radius, all[at + 7]);
+        if (all[at] == 0.0) {
+            continue; // an empty share has no box
+        }
+        const Vec3 low{all[at + 1], all[at + 2], all[at + 3]};
+        const Vec3 high{all[at + 4], all[at + 5], all[at + 6]};
+        whole.low = first ? low
+                          : Vec3{std::min(whole.low.x, low.x), std::min(whole.low.y, low.y),
+                                 std::min(whole.low.z, low.z)};
+        whole.high = first ? high
+                           : Vec3{std::max(whole.high.x, high.x), std::max(whole.high.y, high.y),
+                                  std::max(whole.high.z, high.z)};
+        first = false;
+    }
+    return whole;
+}
+
 } // namespace
 
-DistributedHeat::DistributedHeat(const Particles& whole, std::vector<Material> materials,
+DistributedHeat::DistributedHeat(const Particles& share, std::vector<Material> materials,
                                  const Walls& walls, std::vector<WallThermalCondition> conditions,
                                  HeatSettings settings, double contact_reach,
                                  std::optional<DomainGrid> grid)
     : m_materials(std::move(materials)), m_settings(std::move(settings)) {
-    double largest = 0.0;
-    for (std::size_t k = 0; k < whole.localCount(); ++k) {
-        largest = std::max(largest, whole.radius[k]);
-    }
+    const BedExtent bed = extentOfShares(m_comm, share);
     // A link joins centres at most R_i + R_j + reach min(R_i, R_j) <= 2 R_max (1 + reach) apart;
     // 10 % more keeps round-off at the reach from losing one.
-    const double ghost_reach = 2.2 * largest * (1.0 + contact_reach);
-    m_grid =
-        grid ? std::move(*grid) : decompositionFor(whole, m_comm.size(), std::nullopt, ghost_reach);
+    const double ghost_reach = 2.2 * bed.largest_radius * (1.0 + contact_reach);
+    m_grid = grid ? std::move(*grid)
+                  : decompositionFor(bed.low, bed.high, m_comm.size(), std::nullopt, ghost_reach);
     requireWideSlabs(m_grid, ghost_reach);
-    m_particles = ownedParticles(whole, m_grid, m_comm.rank());
+    m_particles = sendToOwners(share, m_grid, m_comm);
     m_ghosts.build(m_particles, m_grid, m_comm, ghost_reach);
     m_particles.setDerived(m_materials);
     m_particles.heatCapacities(m_capacity);
@@ -137,9 +187,13 @@ DistributedHeat::DistributedHeat(const Particles& whole, std::vector<Material> m
     }
     shareWithGhosts(rows);
     m_row.assign(rows.begin(), rows.end());
-    for (std::size_t k = 0; k < whole.localCount(); ++k) {
-        m_source_total += whole.heat_source.empty() ? 0.0 : whole.heat_source[k];
+    // The serial loop's sum over the bed in id order.
+    std::vector<double> sources(m_particles.localCount(), 0.0);
+    if (!m_particles.heat_source.empty()) {
+        std::copy_n(m_particles.heat_source.begin(), sources.size(), sources.begin());
     }
+    m_source_total = sumInIdOrder(
+        m_comm, std::span<const std::uint32_t>(m_particles.id.data(), sources.size()), sources);
     m_wall_heat_in.assign(m_graph.wallCount(), 0.0);
     m_wall_heat_flow.assign(m_graph.wallCount(), 0.0);
 }

@@ -22,9 +22,11 @@
 namespace tdem {
 
 /// The static heat stage's network over the ranks (docs/reliability.md, "Heat under MPI"). Every
-/// rank constructs it from the same whole bed (a SavedBed: particles in id order, setDerived
-/// called, temperatures and sources set); each then owns the particles of its sub-domain (a
-/// DomainGrid over the bed's box, as DistributedDem), fetches as ghosts the particles of other
+/// rank constructs it from its share of the bed (a SavedBed: any split of the bed's particles
+/// over the ranks, each particle on one rank, setDerived called, temperatures and sources set), so
+/// that no rank holds the whole bed; the shares go to the owners of a DomainGrid over the bed's
+/// box (as DistributedDem's), and each rank then owns the particles of its sub-domain in id
+/// order, whatever the split it was given, fetches as ghosts the particles of other
 /// ranks within the contact reach, finds its particles' contacts among them and builds their
 /// conductances with ConductanceGraph (the same formulas on the same positions as a serial run's
 /// network, so a pair across a cut has the same conductance, bit for bit, on both ranks). A rank
@@ -39,7 +41,7 @@ class DistributedHeat {
 public:
     /// `walls` and `conditions` as for ConductanceGraph::build; `contact_reach` as for
     /// findContacts (a gas's cutoff, 0 in vacuum). `grid`: decompositionFor() unless given.
-    DistributedHeat(const Particles& whole, std::vector<Material> materials, const Walls& walls,
+    DistributedHeat(const Particles& share, std::vector<Material> materials, const Walls& walls,
                     std::vector<WallThermalCondition> conditions, HeatSettings settings,
                     double contact_reach, std::optional<DomainGrid> grid = std::nullopt);
     ~DistributedHeat();
@@ -75,7 +77,7 @@ public:
     /// until no rank changes a flag (as many rounds as the longest chain of cuts a component
     /// crosses, plus one); the counts summed over the ranks.
     WallPath wallPath(std::size_t first_wall, std::size_t second_wall);
-    /// The bed on rank 0 (an empty store elsewhere), in id order, every field as the whole bed
+    /// The bed on rank 0 (an empty store elsewhere), in id order, every field as the shares
     /// given had it but the temperatures: `temperature` (localCount() of them, this rank's).
     Particles bedOnRoot(std::span<const double> temperature) const;
 

@@ -23,13 +23,13 @@ const DemSolver& BedView::whole() {
     return m_gathered->solver();
 }
 
-Particles BedView::everyParticle() const {
+Particles BedView::heatShare() const {
     if (m_run == nullptr) {
         Particles copy = m_solver->particles();
         copy.resize(copy.localCount());
         return copy;
     }
-    return allParticlesById(m_run->particles(), m_comm);
+    return ownParticles();
 }
 
 Particles BedView::ownParticles() const {
@@ -116,13 +116,21 @@ void BedView::together(const std::function<void()>& check) const {
         check();
         return;
     }
+    togetherOn(m_comm, check);
+}
+
+void togetherOn(const Communicator& comm, const std::function<void()>& check) {
+    if (comm.size() == 1) {
+        check();
+        return;
+    }
     std::string message;
     try {
         check();
     } catch (const Error& e) {
         message = e.what();
     }
-    agreeOn(m_comm, message);
+    agreeOn(comm, message);
 }
 
 void onFirstRank(const Communicator& comm, const std::function<void()>& write) {

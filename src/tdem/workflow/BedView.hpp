@@ -15,7 +15,7 @@ namespace tdem {
 /// a distributed run (`mpirun -np N tdem run`) the whole bed is gathered in id order on rank 0
 /// (GatheredBed) when a stage writes a file, rank 0 alone writes, what every rank decides on is
 /// reduced to the few numbers it needs (meanKineticEnergy) or, for a bed the heat stage goes on
-/// from, gathered as particles alone (everyParticle), and a failure on one rank becomes
+/// from, left in each rank's share (heatShare), and a failure on one rank becomes
 /// the same tdem::Error on every rank, so that all stop at the same point with one message.
 /// Every call that says "collective" must be made by every rank at the same point of the run,
 /// which holds because every decision a stage takes comes from values that are the same on every
@@ -37,9 +37,11 @@ public:
     /// solver over no particles with the run's walls, time and step: what is computed from it
     /// belongs inside onWriter(). Collective.
     const DemSolver& whole();
-    /// Every particle of the whole bed in id order, every field kept, on every rank (the serial
-    /// run's own particles, copied): the beds the heat stage goes on from. Collective.
-    Particles everyParticle() const;
+    /// This rank's share of a bed the static heat stage goes on from (SavedBed, heatBed), every
+    /// field kept, copied: in a serial run the whole bed in the solver's order; under MPI
+    /// ownParticles(), so that no rank holds the whole bed (heatBed sends the shares where its
+    /// own decomposition puts them).
+    Particles heatShare() const;
     /// This rank's own particles (no ghosts) in id order, every field kept, copied: under MPI
     /// its share of the bed, in a serial run the whole bed (a ParaView frame's piece).
     Particles ownParticles() const;
@@ -74,5 +76,10 @@ private:
 /// tdem::Error or a file system error) is thrown as the same tdem::Error on every rank. On one
 /// rank `write` runs as it is. Collective.
 void onFirstRank(const Communicator& comm, const std::function<void()>& write);
+
+/// BedView::together() with no bed: runs `check` on every rank of `comm`; where it throws a
+/// tdem::Error on some, the error of the lowest such rank is thrown on every rank. On one rank
+/// `check` runs as it is. Collective.
+void togetherOn(const Communicator& comm, const std::function<void()>& check);
 
 } // namespace tdem

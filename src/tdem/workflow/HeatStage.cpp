@@ -407,7 +407,7 @@ void requireWallPath(const CaseConfig& config, const WallPath& path, const Parti
 }
 
 /// The bed's network: on one rank the whole graph (and its contacts), on several each rank's
-/// share (DistributedHeat), the whole bed then freed.
+/// share (DistributedHeat, from the shares the ranks were given), those then freed.
 struct StageNetwork {
     PairContacts pairs;
     WallContacts wall_contacts;
@@ -433,7 +433,7 @@ StageNetwork stageNetwork(Particles& bed, const std::vector<Material>& materials
     if (Communicator().size() > 1) {
         network.distributed =
             std::make_unique<DistributedHeat>(bed, materials, walls, conditions, settings, reach);
-        bed = Particles(); // each rank keeps its share (and ghosts) alone from here
+        bed = Particles(); // each rank keeps its owned particles (and ghosts) alone from here
         return network;
     }
     findContacts(bed, walls, network.pairs, network.wall_contacts, reach);

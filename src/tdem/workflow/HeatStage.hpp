@@ -26,7 +26,9 @@ std::optional<RadiationExchange> caseRadiation(const CaseConfig& config);
 /// network first (kappa_eff, T_steady), then, unless the solver is "steady", integrates in time and
 /// records the binned profile at the profile times, the mid-height probe and the heat books. Fits
 /// gamma and tau. Writes into `dir`: state.csv (final temperatures), profile.csv, probe.csv,
-/// heat.csv, summary.json; returns the summary.
+/// heat.csv, summary.json; returns the summary. `bed`: the whole bed on one rank; under MPI this
+/// rank's share of it (any split, each particle on one rank: SavedBed), the ranks' network built
+/// from the shares (DistributedHeat), rank 0 writing. Collective.
 Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
              const std::filesystem::path& dir, Progress& progress);
 

@@ -6,9 +6,9 @@
 #include "tdem/io/CaseFile.hpp"
 #include "tdem/io/Csv.hpp"
 #include "tdem/io/Json.hpp"
-#include "tdem/io/ParticleFile.hpp"
 #include "tdem/thermal/laws/BatchelorOBrien.hpp"
 #include "tdem/thermal/laws/KianiJalali.hpp"
+#include "tdem/workflow/BedShare.hpp"
 #include "tdem/workflow/BedView.hpp"
 #include "tdem/workflow/DataFiles.hpp"
 #include "tdem/workflow/HeatStage.hpp"
@@ -81,10 +81,10 @@ std::string bedLabel(double target) {
 }
 
 /// Heats the bed saved at `target` again with case B's temperatures (under MPI over the ranks,
-/// rank 0 writing). Collective.
+/// each reading its share of the bed, rank 0 writing). Collective.
 void heatCaseB(const CaseConfig& case_b, const fs::path& out, double target, Progress& progress) {
     const fs::path saved = out / "compress" / bedLabel(target);
-    heatBed(case_b, readParticleFile(saved / "state.csv").particles,
+    heatBed(case_b, readBedShare(saved / "state.csv", Communicator()),
             readJsonFile(saved / "summary.json").number("plate_z"),
             out / "heat-case-b" / bedLabel(target), progress);
 }

@@ -38,7 +38,8 @@ struct RunContext {
     /// [heat] coupled = true: heat advanced inside the DEM stages (the heat stage attaches it).
     std::optional<CoupledHeat> coupled;
     /// Beds saved by the compress stage for the static heat stage, in target order; under MPI
-    /// each is the whole bed in id order, on every rank.
+    /// each rank holds its share of each (BedView::heatShare, or its rows of the bed's file on a
+    /// resume: readBedShare), never the whole bed.
     std::vector<SavedBed> saved_beds;
 };
 

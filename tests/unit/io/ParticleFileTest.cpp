@@ -116,6 +116,53 @@ TEST(ParticleFile, FileRoundTripThroughDisk) {
     expectBitIdentical(bed, readParticleFile(dir / "state.dump").particles);
 }
 
+// A rank's share of a run's bed file (readParticleCsvRows, what a resumed heat stage reads under
+// MPI): part p of 3 is rows p, p + 3, ... of the file, bit for bit; the parts together are the
+// file; ids without an id column are the row's, whichever part reads it.
+TEST(ParticleFile, CsvRowsOfEachPartAreTheFilesRowsBitForBit) {
+    test::TempDir dir("particle-rows");
+    const Particles bed = awkwardBed();
+    writeParticlesCsv(dir / "state.csv", bed);
+    std::size_t total = 0;
+    for (std::size_t part = 0; part < 3; ++part) {
+        const Particles rows = readParticleCsvRows(dir / "state.csv", part, 3).particles;
+        Particles expected;
+        for (std::size_t k = part; k < bed.size(); k += 3) {
+            const std::size_t i =
+                expected.add(bed.position[k], bed.radius[k], 0, bed.temperature[k]);
+            expected.id[i] = bed.id[k];
+            expected.velocity[i] = bed.velocity[k];
+            expected.angular_velocity[i] = bed.angular_velocity[k];
+        }
+        expectBitIdentical(expected, rows);
+        total += rows.size();
+    }
+    EXPECT_EQ(total, bed.size());
+    test::writeText(dir / "no-ids.csv", "x,y,z,radius\n0,0,0,0.1\n1,0,0,0.1\n2,0,0,0.1\n");
+    const Particles second = readParticleCsvRows(dir / "no-ids.csv", 1, 2).particles;
+    ASSERT_EQ(second.size(), 1U);
+    EXPECT_EQ(second.id[0], 1U);
+    // More parts than rows: a part may be empty.
+    EXPECT_TRUE(readParticleCsvRows(dir / "no-ids.csv", 5, 8).particles.empty());
+}
+
+// A bad row is found by the part that reads it, and named by its line; the other parts pass
+// over it (readBedShare makes its error every rank's).
+TEST(ParticleFile, CsvRowsNameTheBadRowOfTheirPart) {
+    test::TempDir dir("particle-rows-bad");
+    test::writeText(dir / "bed.csv", "# a bed\nx,y,z,radius\n0,0,0,0.1\n1,0,abc,0.1\n");
+    EXPECT_NO_THROW(readParticleCsvRows(dir / "bed.csv", 0, 2));
+    try {
+        readParticleCsvRows(dir / "bed.csv", 1, 2);
+        FAIL() << "no error for the bad row";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.context().line, 4) << e.what();
+        EXPECT_NE(std::string(e.what()).find("'abc'"), std::string::npos) << e.what();
+    }
+    test::writeText(dir / "empty.csv", "x,y,z,radius\n");
+    EXPECT_THROW(readParticleCsvRows(dir / "empty.csv", 0, 2), Error);
+}
+
 TEST(ParticleFile, ReadsTheLastSnapshotOfALiggghtsDump) {
     const ParticleFileContents read = readParticleFile(data_dir / "liggghts-two-snapshots.dump");
     EXPECT_EQ(read.timestep, 200000);

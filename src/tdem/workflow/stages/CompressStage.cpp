@@ -3,6 +3,7 @@
 #include "tdem/core/Error.hpp"
 #include "tdem/io/Csv.hpp"
 #include "tdem/io/ParticleFile.hpp"
+#include "tdem/workflow/BedShare.hpp"
 #include "tdem/workflow/BedStress.hpp"
 #include "tdem/workflow/StageOutput.hpp"
 
@@ -117,8 +118,10 @@ void CompressStage::loadSavedBeds(RunContext& context, const CheckpointHeader& r
     const std::vector<double> plate_z = savedPlateHeights(resumed);
     for (std::size_t k = 0; k < plate_z.size(); ++k) {
         const std::string label = pressureLabel(m_settings.target_pressures.at(k));
+        // Under MPI each rank reads its share of the file alone.
         context.saved_beds.push_back(
-            {label, readParticleFile(context.out / name() / label / "state.csv").particles,
+            {label,
+             readBedShare(context.out / name() / label / "state.csv", context.view.communicator()),
              plate_z[k]});
     }
 }
@@ -174,9 +177,9 @@ Json CompressStage::run(RunContext& context, const CheckpointHeader* resumed) {
         });
         writeFrame(context.view, output, &whole);
         if (m_heat_after) {
-            // The heat stage builds its network from the whole bed on every rank.
+            // Under MPI each rank keeps its share: the heat stage builds its network from those.
             context.saved_beds.push_back(
-                {pressureLabel(t.target_pressure), context.view.everyParticle(), t.plate.plate_z});
+                {pressureLabel(t.target_pressure), context.view.heatShare(), t.plate.plate_z});
         }
     };
     const auto safe_point = [&](const CompressResult& state, bool target_saved) {

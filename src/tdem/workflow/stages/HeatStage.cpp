@@ -55,16 +55,17 @@ void restoreCoupledBooks(CoupledHeat& coupled, const fs::path& books,
 }
 
 /// The one bed heated when no compress stage saved any: the bed as the DEM left it, under the
-/// plate (which rests on the highest sphere when none was placed). Under MPI the whole bed
-/// gathered in id order on every rank (collective).
+/// plate (which rests on the highest sphere when none was placed). Under MPI each rank's share
+/// (BedView::heatShare), the highest sphere the highest over the ranks (collective).
 SavedBed bedAsLeft(RunContext& context) {
-    Particles particles = context.view.everyParticle();
+    Particles particles = context.view.heatShare();
     double plate_z = plateHeight(context.solver.walls());
     if (!context.config.compress && !context.config.container.plate_z) {
         plate_z = 0.0;
         for (std::size_t i = 0; i < particles.localCount(); ++i) {
             plate_z = std::max(plate_z, particles.position[i].z + particles.radius[i]);
         }
+        plate_z = context.view.communicator().maxOf(plate_z);
     }
     return {"", std::move(particles), plate_z};
 }
