@@ -23,13 +23,13 @@ const DemSolver& BedView::whole() {
     return m_gathered->solver();
 }
 
-Particles BedView::everyParticle() const {
+Particles BedView::heatShare() const {
     if (m_run == nullptr) {
         Particles copy = m_solver->particles();
         copy.resize(copy.localCount());
         return copy;
     }
-    return allParticlesById(m_run->particles(), m_comm);
+    return ownParticles();
 }
 
 Particles BedView::ownParticles() const {

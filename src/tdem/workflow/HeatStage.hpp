@@ -27,7 +27,9 @@ std::optional<RadiationExchange> caseRadiation(const CaseConfig& config);
 /// records the binned profile at the profile times, the mid-height probe and the heat books. Fits
 /// gamma and tau. Writes into `dir`: state.csv (final temperatures), profile.csv, probe.csv,
 /// heat.csv, summary.json, and with output.vtk its ParaView frames (frames.pvd: HeatFrames.hpp);
-/// returns the summary.
+/// returns the summary. `bed`: the whole bed on one rank; under MPI this rank's share of it (any
+/// split, each particle on one rank: SavedBed), the ranks' network built from the shares
+/// (DistributedHeat), rank 0 writing. Collective.
 Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
              const std::filesystem::path& dir, Progress& progress);
 
