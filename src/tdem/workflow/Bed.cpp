@@ -12,6 +12,13 @@
 
 namespace tdem {
 
+BedFacts factsOf(const Bed& bed) {
+    const std::vector<double>& radius = bed.particles.radius;
+    return {bed.particles.localCount(),
+            radius.empty() ? 0.0 : *std::max_element(radius.begin(), radius.end()),
+            rayleighTime(bed.particles, bed.materials)};
+}
+
 Bed makeBed(const CaseConfig& config) {
     Bed bed;
     // The spheres' materials first ([material], then [materials.<name>]), then container wall w

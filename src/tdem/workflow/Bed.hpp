@@ -20,6 +20,17 @@ struct Bed {
     std::vector<Material> materials;
 };
 
+/// What the stages need of the whole bed once each rank holds its share (under MPI the run then
+/// lets the whole bed go).
+struct BedFacts {
+    std::size_t count = 0;       ///< spheres in the whole bed
+    double largest_radius = 0.0; ///< [m]; 0 for no sphere
+    double rayleigh_time = 0.0;  ///< [s], rayleighTime() of the whole bed
+};
+
+/// `bed`'s facts (the same on every rank: every rank makes the same bed).
+BedFacts factsOf(const Bed& bed);
+
 /// The case's bed: read from particles.file, or inserted at random in the cylinder's lowest
 /// part (the case reader has checked that it fits), with the container's walls.
 Bed makeBed(const CaseConfig& config);

@@ -77,9 +77,9 @@ std::size_t resumedStage(const std::vector<std::unique_ptr<Stage>>& stages,
 Json runSummary(const RunContext& context, const CheckpointHeader* resumed) {
     Json study = Json::object();
     study["case"] = context.config.source.string();
-    study["particles"] = context.bed.particles.localCount(); // the whole bed, any rank count
+    study["particles"] = context.bed.count; // the whole bed, any rank count
     study["dt"] = context.solver.dt();
-    study["rayleigh_time"] = rayleighTime(context.bed.particles, context.bed.materials);
+    study["rayleigh_time"] = context.bed.rayleigh_time;
     study["threads"] = omp_get_max_threads();
     if (context.view.distributed()) {
         study["ranks"] = context.view.communicator().size();
@@ -163,15 +163,19 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
     DemSolver& solver = distributed ? distributed->solver() : *serial;
     BedView view = distributed ? BedView(*distributed) : BedView(*serial);
     checkpointer.runOn(solver, view);
+    const BedFacts facts = factsOf(bed);
     if (distributed) {
+        // Each rank steps its share: neither the serial solver nor the whole bed it stepped in
+        // place (a serial run's solver works on `bed` itself) is kept.
         serial.reset();
+        bed.particles = Particles{};
     }
     view.onWriter([&] {
         fs::create_directories(out);
         writeFileAtomic(out / "case.toml", case_toml);
     });
 
-    RunContext context{config, out, bed, solver, progress, checkpointer, view, {}, {}};
+    RunContext context{config, out, facts, solver, progress, checkpointer, view, {}, {}};
     const CheckpointHeader* from = resumed ? &*resumed : nullptr;
     for (const auto& stage : stages) {
         stage->prepare(context, from);

@@ -23,14 +23,14 @@ struct SavedBed {
     double plate_z; ///< the plate's height when it was saved [m]
 };
 
-/// What the stages of one run share: the case, the output folder, the bed and its solver, the
-/// checkpointer, and what one stage hands to a later one. Under MPI `solver` steps this rank's
-/// share of the bed (DistributedDem) and `bed` holds the whole bed only as it was made or
-/// restored: a stage reads the whole bed now, and writes, through `view`.
+/// What the stages of one run share: the case, the output folder, the bed's facts and its
+/// solver, the checkpointer, and what one stage hands to a later one. Under MPI `solver` steps
+/// this rank's share of the bed (DistributedDem): a stage reads the whole bed now, and writes,
+/// through `view`.
 struct RunContext {
     const CaseConfig& config;
     const std::filesystem::path& out;
-    Bed& bed;
+    const BedFacts& bed;
     DemSolver& solver;
     Progress& progress;
     Checkpointer& checkpointer;

@@ -146,9 +146,7 @@ Json CompressStage::run(RunContext& context, const CheckpointHeader* resumed) {
     const auto start = Clock::now();
     DemSolver& solver = context.solver;
     // The whole bed's largest radius (as made: radii do not change), the same on every rank.
-    const std::vector<double>& radius = context.bed.particles.radius;
-    m_settings.approach_margin =
-        radius.empty() ? 0.0 : kApproachMargin * *std::max_element(radius.begin(), radius.end());
+    m_settings.approach_margin = kApproachMargin * context.bed.largest_radius;
     StageOutput output = openStageOutput(context.view, context.out / name(),
                                          framesOf(context.config.output), resumed);
     std::optional<CompressResult> so_far;
