@@ -58,7 +58,7 @@ Bed makeBed(const CaseConfig& config) {
     return bed;
 }
 
-DemSolver makeSolver(const CaseConfig& config, Bed& bed, int ranks) {
+DemSettings solverSettings(const CaseConfig& config, const Bed& bed, int ranks) {
     const auto max_r = std::max_element(bed.particles.radius.begin(), bed.particles.radius.end());
     DemSettings settings;
     settings.gravity = config.simulation.gravity;
@@ -71,7 +71,11 @@ DemSolver makeSolver(const CaseConfig& config, Bed& bed, int ranks) {
     // A chosen skin is kept; the default grows up to a radius while spheres fall fast.
     settings.max_skin = config.simulation.neighbor_skin ? settings.skin : *max_r;
     settings.sum_order = sumOrderFor(config.simulation.sum_order, ranks);
-    return DemSolver(bed.particles, bed.walls, bed.materials, settings);
+    return settings;
+}
+
+DemSolver makeSolver(const CaseConfig& config, Bed& bed, int ranks) {
+    return DemSolver(bed.particles, bed.walls, bed.materials, solverSettings(config, bed, ranks));
 }
 
 std::uint64_t stepsFor(double duration, double dt, const CaseConfig& config, std::string_view key) {

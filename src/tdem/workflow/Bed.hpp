@@ -35,8 +35,13 @@ BedFacts factsOf(const Bed& bed);
 /// part (the case reader has checked that it fits), with the container's walls.
 Bed makeBed(const CaseConfig& config);
 
-/// A DEM solver over `bed` with the case's step, gravity, skin and sum order (its default for a
-/// run on `ranks` MPI ranks: sumOrderFor).
+/// The case's step, gravity, skin and sum order (its default for a run on `ranks` MPI ranks:
+/// sumOrderFor) for `bed`, which must hold a sphere; zero skins are left for the solver to
+/// resolve (resolveSkins). Reads the bed only: a distributed run that does not resume hands
+/// these to DistributedDem without a whole-bed solver.
+DemSettings solverSettings(const CaseConfig& config, const Bed& bed, int ranks = 1);
+
+/// A DEM solver over `bed` with solverSettings().
 DemSolver makeSolver(const CaseConfig& config, Bed& bed, int ranks = 1);
 
 /// Mechanical steps in `duration` (at least one). More than any run could take means the step

@@ -16,11 +16,10 @@ constexpr std::string_view kDone = "done";
 constexpr std::size_t kKeep = 2; // a newest file damaged later still leaves one to resume
 } // namespace
 
-Checkpointer::Checkpointer(fs::path folder, std::string case_toml, const OutputConfig& output,
-                           const DemSolver& solver)
+Checkpointer::Checkpointer(fs::path folder, std::string case_toml, const OutputConfig& output)
     : m_folder(std::move(folder)), m_case_toml(std::move(case_toml)),
       m_interval_s(output.checkpoint_interval), m_every_steps(output.checkpoint_steps),
-      m_solver(&solver), m_last_time(Clock::now()), m_last_step(solver.stepCount()) {}
+      m_last_time(Clock::now()) {}
 
 std::optional<CheckpointHeader> Checkpointer::resume(DemSolver& solver) {
     std::size_t damaged = 0;

@@ -28,8 +28,8 @@ public:
     /// Adds what it keeps beside a stage's progress to every checkpoint (coupled heat's books).
     using Contributor = std::function<void(CheckpointValues&)>;
 
-    Checkpointer(std::filesystem::path folder, std::string case_toml, const OutputConfig& output,
-                 const DemSolver& solver);
+    /// runOn() names the solver the run steps, before the first safePoint().
+    Checkpointer(std::filesystem::path folder, std::string case_toml, const OutputConfig& output);
 
     /// Restores `solver` from the newest valid checkpoint (skipping damaged ones with a note on
     /// stderr) and returns its header. nullopt, with a note on stderr, when the folder holds no
@@ -37,8 +37,8 @@ public:
     /// only damaged ones or the case has changed.
     std::optional<CheckpointHeader> resume(DemSolver& solver);
 
-    /// From now on the run steps `solver` and writes through `view` (the solver given to the
-    /// constructor restores a checkpoint; under MPI it is the whole bed's serial solver, and the
+    /// From now on the run steps `solver` and writes through `view` (the solver given to
+    /// resume() restores a checkpoint; under MPI it is the whole bed's serial solver, and the
     /// run steps this rank's DistributedDem). Under MPI every decision (blow-up, a stop signal,
     /// a checkpoint due) is taken alike on every rank, and rank 0 writes the checkpoint from the
     /// gathered bed (GatheredBed): particles in id order, histories by id pair, so it restores
@@ -66,12 +66,12 @@ private:
     std::string m_case_toml;
     double m_interval_s;
     std::uint64_t m_every_steps;
-    const DemSolver* m_solver;
+    const DemSolver* m_solver = nullptr;
     BedView* m_view = nullptr;
     HealthLimits m_limits;
     std::vector<Contributor> m_contributors;
     std::chrono::steady_clock::time_point m_last_time;
-    std::uint64_t m_last_step;
+    std::uint64_t m_last_step = 0;
 };
 
 /// Whether a checkpoint's stage had finished (Checkpointer::finished wrote it).

@@ -137,25 +137,34 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
     }
     const Communicator world;
     Progress progress(options.quiet || world.rank() != 0);
-    // Every rank makes the same whole bed (insertion does not depend on the rank count) and
-    // restores a checkpoint into its serial solver; under MPI each then takes its share.
+    // Every rank makes the same whole bed (insertion does not depend on the rank count); under
+    // MPI each then takes its share.
     Bed bed = makeBed(config);
-    // Under MPI the serial solver lives only until each rank has taken its share: no rank keeps
-    // the whole bed's lists through the run. (Made in place: a DemSolver is not moved.)
-    std::unique_ptr<DemSolver> serial(new DemSolver(makeSolver(config, bed, world.size())));
+    // The whole bed's serial solver: a serial run steps it; under MPI it only restores a
+    // checkpoint, and lives only until each rank has taken its share. A distributed run that
+    // starts afresh makes none: no rank lists or forces the whole bed (each takes its share by
+    // id, whatever the whole bed's order). (Made in place: a DemSolver is not moved.)
+    std::unique_ptr<DemSolver> serial;
+    if (world.size() == 1 || options.resume) {
+        serial.reset(new DemSolver(makeSolver(config, bed, world.size())));
+    }
+    const DemSettings settings =
+        serial ? serial->settings() : solverSettings(config, bed, world.size());
     const std::vector<std::unique_ptr<Stage>> stages =
-        caseStages(config, serial->dt(), world.size());
+        caseStages(config, settings.dt, world.size());
     const std::string case_toml = toToml(config);
-    Checkpointer checkpointer(out / "checkpoints", case_toml, config.output, *serial);
+    Checkpointer checkpointer(out / "checkpoints", case_toml, config.output);
     std::optional<CheckpointHeader> resumed;
     if (options.resume) {
         resumed = checkpointer.resume(*serial);
     }
     std::unique_ptr<DistributedDem> distributed;
     if (world.size() > 1) {
+        // DistributedDem resolves zero skins from the whole bed's smallest radius, as the serial
+        // solver does.
         distributed = std::make_unique<DistributedDem>(
-            bed.particles, serial->walls(), bed.materials, serial->settings(), std::nullopt,
-            decompositionSettings(config, bed));
+            bed.particles, serial ? serial->walls() : bed.walls, bed.materials, settings,
+            std::nullopt, decompositionSettings(config, bed));
         if (resumed) {
             distributed->adopt(*serial);
         }
