@@ -29,6 +29,12 @@ double rayleighTime(const Particles& particles, std::span<const Material> materi
 
 DemSolver::DemSolver(Particles& particles, Walls& walls, std::vector<Material> materials,
                      DemSettings settings)
+    : DemSolver(particles, walls, std::move(materials), settings, ForRestore{}) {
+    refresh();
+}
+
+DemSolver::DemSolver(Particles& particles, Walls& walls, std::vector<Material> materials,
+                     DemSettings settings, ForRestore /*unused*/)
     : m_particles(particles), m_walls(walls), m_materials(std::move(materials)),
       m_table(m_materials), m_settings(settings) {
     if (!(m_settings.dt > 0.0) || !std::isfinite(m_settings.dt)) {
@@ -47,7 +53,6 @@ DemSolver::DemSolver(Particles& particles, Walls& walls, std::vector<Material> m
     const auto smallest = std::min_element(particles.radius.begin(), particles.radius.end());
     resolveSkins(m_settings, smallest == particles.radius.end() ? 0.02 : *smallest);
     m_neighbors.setBlockSize(m_settings.block_size);
-    refresh();
 }
 
 void resolveSkins(DemSettings& settings, double smallest_radius) {

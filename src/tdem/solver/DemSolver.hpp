@@ -116,8 +116,16 @@ public:
     /// measured to win and to lose (docs/performance.md, "What was tried").
     static constexpr std::size_t kPrefetchFromParticles = 50'000;
 
+    /// Builds the first neighbour list and computes the forces (refresh()).
     DemSolver(Particles& particles, Walls& walls, std::vector<Material> materials,
               DemSettings settings);
+    /// Marks a solver that a checkpoint is restored into (restoreCheckpoint) before any use.
+    struct ForRestore {};
+    /// The same without the first list and force pass, which a restore replaces: until one, the
+    /// list is empty and the forces are as given. (A distributed resume restores the whole bed
+    /// into such a solver and hands it to its ranks, DistributedDem::adopt.)
+    DemSolver(Particles& particles, Walls& walls, std::vector<Material> materials,
+              DemSettings settings, ForRestore /*unused*/);
 
     void step();
     void run(std::uint64_t steps) {

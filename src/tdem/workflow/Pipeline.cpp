@@ -141,12 +141,17 @@ void runCase(const CaseConfig& config, const RunOptions& options) {
     // MPI each then takes its share.
     Bed bed = makeBed(config);
     // The whole bed's serial solver: a serial run steps it; under MPI it only restores a
-    // checkpoint, and lives only until each rank has taken its share. A distributed run that
-    // starts afresh makes none: no rank lists or forces the whole bed (each takes its share by
-    // id, whatever the whole bed's order). (Made in place: a DemSolver is not moved.)
+    // checkpoint, and lives only until each rank has taken its share. A distributed run lists
+    // and forces no whole bed: afresh it makes no serial solver (each rank takes its share by
+    // id, whatever the whole bed's order), and on --resume one without the first list and
+    // force pass, which the checkpoint's replace. (Made in place: a DemSolver is not moved.)
     std::unique_ptr<DemSolver> serial;
-    if (world.size() == 1 || options.resume) {
+    if (world.size() == 1) {
         serial.reset(new DemSolver(makeSolver(config, bed, world.size())));
+    } else if (options.resume) {
+        serial = std::make_unique<DemSolver>(bed.particles, bed.walls, bed.materials,
+                                             solverSettings(config, bed, world.size()),
+                                             DemSolver::ForRestore{});
     }
     const DemSettings settings =
         serial ? serial->settings() : solverSettings(config, bed, world.size());

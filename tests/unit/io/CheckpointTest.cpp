@@ -37,7 +37,9 @@ struct FallingBed {
     Walls walls;
     std::unique_ptr<DemSolver> solver;
 
-    explicit FallingBed(std::size_t count = kCount, bool with_plate = true) {
+    /// `for_restore`: without the first list and force pass (DemSolver::ForRestore).
+    explicit FallingBed(std::size_t count = kCount, bool with_plate = true,
+                        bool for_restore = false) {
         const double height = insertionHeight(count, kCheckpointRadius, kCylinderRadius, 0.3);
         insertRandomSpheres(particles, count, kCheckpointRadius, {kCylinderRadius, 0.0, height},
                             42);
@@ -54,7 +56,11 @@ struct FallingBed {
         const Material m = softMaterial();
         DemSettings settings;
         settings.dt = 0.2 * rayleighTime(m, kCheckpointRadius);
-        solver = std::make_unique<DemSolver>(particles, walls, std::vector<Material>{m}, settings);
+        solver =
+            for_restore
+                ? std::make_unique<DemSolver>(particles, walls, std::vector<Material>{m}, settings,
+                                              DemSolver::ForRestore{})
+                : std::make_unique<DemSolver>(particles, walls, std::vector<Material>{m}, settings);
     }
     FallingBed(const FallingBed&) = delete;
     FallingBed& operator=(const FallingBed&) = delete;
@@ -87,6 +93,14 @@ std::vector<std::string> stateBytes(FallingBed& bed) {
         state.push_back(bytesOf(entries.history));
     }
     return state;
+}
+
+/// Every part of two stateBytes() the same.
+void expectSameState(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        EXPECT_TRUE(a[k] == b[k]) << "state part " << k << " differs";
+    }
 }
 
 CheckpointHeader sampleHeader() {
@@ -139,16 +153,28 @@ TEST(Checkpoint, ContinuesBitForBitAcrossRebuildsWithAMovingPlate) {
 
     // The continuation crosses several rebuilds (skin 0.2 mm, particles at ~0.3 m/s).
     EXPECT_GT(run.solver->neighbors().builds(), builds_at_checkpoint + 3);
-    ASSERT_EQ(a.size(), b.size());
-    for (std::size_t k = 0; k < a.size(); ++k) {
-        EXPECT_TRUE(a[k] == b[k]) << "state part " << k << " differs";
-    }
+    expectSameState(a, b);
     EXPECT_EQ(header.stage, "compress");
     EXPECT_EQ(header.progressValue("next_target"), 3.0);
     EXPECT_EQ(header.progressValue("stage_start_time"), 0.125);
     EXPECT_FALSE(header.progressValue("missing").has_value());
     EXPECT_EQ(header.case_toml, sampleHeader().case_toml);
     EXPECT_EQ(header.rng_state, "mt19937_64 12345");
+}
+
+TEST(Checkpoint, ASolverMadeForRestoreContinuesBitForBit) {
+    // A distributed resume restores into a solver made without its first list and force pass:
+    // the checkpoint's replace them, so it continues as the run that wrote the checkpoint.
+    FallingBed unlisted(kCount, true, true);
+    EXPECT_EQ(unlisted.solver->neighbors().builds(), 0u);
+    FallingBed run;
+    run.solver->run(300);
+    test::TempDir dir("checkpoint-for-restore");
+    writeCheckpoint(dir / "bed.tdemckpt", sampleHeader(), *run.solver);
+    restoreCheckpoint(dir / "bed.tdemckpt", *unlisted.solver);
+    run.solver->run(200);
+    unlisted.solver->run(200);
+    expectSameState(stateBytes(run), stateBytes(unlisted));
 }
 
 TEST(Checkpoint, ParticlesAndWallsAloneDoNotContinueExactly) {
