@@ -256,6 +256,18 @@ Bytes Communicator::broadcast(Bytes data) const {
 
 #endif
 
+Bytes bytesOf(std::string_view text) {
+    Bytes bytes(text.size());
+    if (!text.empty()) { // (memcpy takes no null pointer, which an empty vector's data() may be)
+        std::memcpy(bytes.data(), text.data(), text.size());
+    }
+    return bytes;
+}
+
+std::string textOf(std::span<const std::byte> bytes) {
+    return {reinterpret_cast<const char*>(bytes.data()), bytes.size()};
+}
+
 std::vector<Bytes> Communicator::allGatherBytes(std::span<const std::byte> mine) const {
     if (m_size == 1) {
         return {Bytes(mine.begin(), mine.end())};

@@ -3,12 +3,19 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace tdem {
 
 /// A byte buffer for messages between ranks.
 using Bytes = std::vector<std::byte>;
+
+/// `text`'s characters as a message's bytes, and a message's bytes as text (error messages, a
+/// .pvd's text).
+Bytes bytesOf(std::string_view text);
+std::string textOf(std::span<const std::byte> bytes);
 
 /// What this process has sent so far, by every Communicator of it together: the point-to-point
 /// messages to another rank and their bytes, and the collective calls with the bytes this rank

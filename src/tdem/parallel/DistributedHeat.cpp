@@ -111,16 +111,11 @@ struct BedExtent {
 };
 
 BedExtent extentOfShares(const Communicator& comm, const Particles& share) {
+    // A share is all local (each particle on one rank, no ghosts): its box is boundingBox()'s.
     BedExtent mine;
+    boundingBox(share, mine.low, mine.high);
     const std::size_t count = share.localCount();
     for (std::size_t k = 0; k < count; ++k) {
-        const Vec3& x = share.position[k];
-        mine.low = k == 0 ? x
-                          : Vec3{std::min(mine.low.x, x.x), std::min(mine.low.y, x.y),
-                                 std::min(mine.low.z, x.z)};
-        mine.high = k == 0 ? x
-                           : Vec3{std::max(mine.high.x, x.x), std::max(mine.high.y, x.y),
-                                  std::max(mine.high.z, x.z)};
         mine.largest_radius = std::max(mine.largest_radius, share.radius[k]);
     }
     const std::array<double, 8> numbers{static_cast<double>(count),

@@ -39,8 +39,10 @@ namespace tdem {
 /// result depends on where the cuts fall. Every method is collective.
 class DistributedHeat {
 public:
-    /// `walls` and `conditions` as for ConductanceGraph::build; `contact_reach` as for
-    /// findContacts (a gas's cutoff, 0 in vacuum). `grid`: decompositionFor() unless given.
+    /// `share`: this rank's part of the bed, all local (each particle on exactly one rank, split
+    /// any way: sendToOwners). `walls` and `conditions` as for ConductanceGraph::build;
+    /// `contact_reach` as for findContacts (a gas's cutoff, 0 in vacuum). `grid`:
+    /// decompositionFor() unless given.
     DistributedHeat(const Particles& share, std::vector<Material> materials, const Walls& walls,
                     std::vector<WallThermalCondition> conditions, HeatSettings settings,
                     double contact_reach, std::optional<DomainGrid> grid = std::nullopt);

@@ -90,13 +90,9 @@ namespace {
 
 /// Throws `message` (empty on ranks that succeeded) on every rank as the first non-empty one.
 void agreeOn(const Communicator& comm, const std::string& message) {
-    Bytes mine(message.size());
-    if (!message.empty()) { // (memcpy takes no null pointer, which an empty vector's data() may be)
-        std::memcpy(mine.data(), message.data(), message.size());
-    }
-    for (const Bytes& part : comm.allGatherBytes(mine)) {
+    for (const Bytes& part : comm.allGatherBytes(bytesOf(message))) {
         if (!part.empty()) {
-            throw Error(std::string(reinterpret_cast<const char*>(part.data()), part.size()));
+            throw Error(textOf(part));
         }
     }
 }

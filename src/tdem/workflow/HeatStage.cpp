@@ -592,8 +592,7 @@ Json heatBed(const CaseConfig& config, Particles bed, double plate_z,
         final_temperature.assign(mine.temperature.begin(),
                                  mine.temperature.begin() +
                                      static_cast<std::ptrdiff_t>(mine.localCount()));
-    }
-    if (heat.solver == HeatSolverKind::Steady) {
+    } else {
         frames.write(mine, final_temperature, 0.0); // the one frame: the steady temperatures
     }
     summary["probe_steady_temperature"] = probe_steady;

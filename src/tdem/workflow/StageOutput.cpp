@@ -61,13 +61,8 @@ void StageOutput::resumeAt(const Communicator& comm, double time) {
     }
     // Every rank writes its piece into the next frame's folder, so every rank must number it as
     // rank 0 does: the kept frames go to all, as .pvd text.
-    Bytes text(kept.size());
-    std::transform(kept.begin(), kept.end(), text.begin(), [](char c) { return std::byte(c); });
-    text = comm.broadcast(std::move(text));
+    const std::string received = textOf(comm.broadcast(bytesOf(kept)));
     if (!m_writes) {
-        std::string received(text.size(), '\0');
-        std::transform(text.begin(), text.end(), received.begin(),
-                       [](std::byte b) { return static_cast<char>(b); });
         m_vtk.value().continueWith(pvdFrames(received, "rank 0's VTK series"));
     }
 }
